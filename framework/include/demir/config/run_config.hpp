@@ -1,0 +1,59 @@
+#pragma once
+// A run config: which mission, which team, which plugins with which parameters, and the clock.
+// Read from YAML by load_run_config(); documented field by field in docs/config.md.
+#include <demir/config/params.hpp>
+#include <demir/mission/mission.hpp>
+#include <demir/mission/team.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace demir {
+
+// A plugin chosen by id, with its parameter block.
+struct PluginChoice {
+  std::string id;
+  Params params;
+  SourceLocation where;
+};
+
+// The agents' protocol timing (Sec. IV-C precaution routines). Simulated seconds.
+struct AgentConfig {
+  double auction_deadline{0.0};    // s after announcement; 0 = close when the round is quiet
+  double heartbeat_period{1.0};    // s between status broadcasts
+  double failure_timeout{5.0};     // s of silence after which a robot is presumed failed
+  double switch_margin{0.2};       // relative cost gain needed to yield a task for another
+  Params extra;
+};
+
+struct RunConfig {
+  std::string source_file;
+  std::string name;
+  Mission mission;
+  Team team;
+  PluginChoice world{"kinematic", {}, {}};
+  PluginChoice transport{"ideal", {}, {}};
+  PluginChoice tie_break{"gpr", {}, {}};
+  std::string selection{"dptss"};  // dptss | greedy | random
+  Params selection_params;
+  std::map<std::string, PluginChoice> cost_functions;  // task type id → cost function override
+  std::map<std::string, Params> task_type_params;     // task type id → its parameters
+  AgentConfig agent;
+  std::uint64_t seed{1};
+  double time_step{0.05};   // s, simulation step
+  double time_limit{3600};  // s, simulated
+};
+
+// Parses and validates a run config (and the mission it includes) from a file. Throws
+// InputErrors listing every problem found, each with FILE:LINE:COLUMN.
+DEMIR_API RunConfig load_run_config(const std::string& path);
+// Parses and validates a mission file on its own.
+DEMIR_API Mission load_mission(const std::string& path);
+
+// Parses YAML text safely: refuses empty documents, non-YAML, and alias expansion that would
+// blow up ("billion laughs"). Used for every file demir reads.
+DEMIR_API YAML::Node load_yaml_file(const std::string& path);
+DEMIR_API YAML::Node load_yaml_string(const std::string& text, const std::string& name);
+
+}  // namespace demir

@@ -1,0 +1,70 @@
+#pragma once
+// TaskType: what a kind of task means — its relinfo schema, where it happens, how a robot
+// executes its part, and how success and failure are detected (Table I: locate, pick-up,
+// deliver, push, clean...). The mission validator calls validate() for each task of the type;
+// each member of a coalition gets its own TaskExecution from start() when the coalition begins.
+#include <demir/core/geometry.hpp>
+#include <demir/interfaces/world_model.hpp>
+#include <demir/interfaces/world_view.hpp>
+#include <demir/mission/task.hpp>
+#include <demir/mission/team.hpp>
+#include <demir/plugin/plugin.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace demir {
+
+// What one robot's execution sees and does on each tick.
+class ExecutionContext : public WorldView {
+ public:
+  [[nodiscard]] virtual const Task& task() const = 0;
+  [[nodiscard]] virtual const std::string& self() const = 0;
+  [[nodiscard]] virtual const std::vector<std::string>& coalition() const = 0;  // sorted ids, self included
+  [[nodiscard]] virtual const RobotSpec& spec() const = 0;
+  [[nodiscard]] virtual const RobotState& state() const = 0;
+  [[nodiscard]] virtual double dt() const = 0;  // s, length of this tick
+  virtual void command(const RobotCommand& cmd) = 0;
+};
+
+struct Progress {
+  enum class Status { running, achieved, failed } status{Status::running};
+  double fraction{0.0};  // 0..1, for progress reports
+  int reqno_needed{0};   // > current reqno: the coalition is too small (e.g. the box does not move)
+  std::string detail;    // why it failed, or what it is doing
+};
+
+// One robot's share of executing a task. Made by the plugin: must not outlive its TaskType.
+class TaskExecution {
+ public:
+  virtual ~TaskExecution() = default;
+  virtual Progress step(ExecutionContext& ctx) = 0;
+  // Opaque state for status messages, so a recovering coalition member can resume.
+  [[nodiscard]] virtual std::string save() const { return {}; }
+};
+
+class DEMIR_API TaskType : public Plugin {
+ public:
+  static constexpr plugin::Kind kind = plugin::Kind::task_type;
+  ~TaskType() override;
+
+  // Checks a task's relinfo (and what it refers to in the scenario); throws InputError with the
+  // location of the offending key (Params::fail).
+  virtual void validate(const Task& task, const Scenario& scenario) const = 0;
+  // Capabilities every robot executing the task must have, on top of its slots (e.g. gripper).
+  [[nodiscard]] virtual std::vector<std::string> required_capabilities() const { return {}; }
+  // Id of the cost-function plugin used unless the run config overrides it.
+  [[nodiscard]] virtual std::string default_cost_function() const = 0;
+  // Where the coalition gathers before it begins (nullopt: anywhere).
+  [[nodiscard]] virtual std::optional<Vec2> start_location(const Task&, const WorldView&) const { return std::nullopt; }
+  // Where a robot will be when the task is done (nullopt: where it started).
+  [[nodiscard]] virtual std::optional<Vec2> final_location(const Task&, const WorldView&) const { return std::nullopt; }
+  // Estimated time to execute once the coalition is in place, s (Alg. 1's completion times).
+  [[nodiscard]] virtual double estimated_duration(const Task&, const WorldView&) const { return 0.0; }
+  // Begins one robot's share of the task.
+  [[nodiscard]] virtual std::unique_ptr<TaskExecution> start(const Task& task, ExecutionContext& ctx) const = 0;
+};
+
+}  // namespace demir

@@ -1,0 +1,57 @@
+#pragma once
+// Transport: how robots' agents exchange messages — in-process, or a radio emulated over real
+// ZeroMQ sockets. Agents hand it encoded messages (the kernel's wire protocol); the transport
+// decides who receives what and when (range, loss, latency, bandwidth).
+// The runner calls deliver-side functions with simulated time; units: seconds, metres, bytes.
+#include <demir/core/geometry.hpp>
+#include <demir/plugin/plugin.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace demir {
+
+struct Envelope {
+  std::string from;     // sender robot id
+  std::string to;       // receiver robot id; "" = broadcast to every robot in range
+  std::string payload;  // encoded message bytes
+};
+
+struct TransportStats {
+  std::uint64_t sent{0};        // envelopes accepted by send()
+  std::uint64_t bytes_sent{0};  // payload bytes accepted by send()
+  std::uint64_t delivered{0};   // envelopes handed to a receiver (a broadcast counts per receiver)
+  std::uint64_t dropped{0};     // lost to range, loss or a full queue
+  std::uint64_t malformed{0};   // refused on arrival as not decodable
+};
+
+// What the transport may ask of the world: positions for range and loss, and the clock.
+class TransportEnvironment {
+ public:
+  virtual ~TransportEnvironment() = default;
+  [[nodiscard]] virtual std::optional<Vec2> position(const std::string& robot) const = 0;
+  [[nodiscard]] virtual double now() const = 0;  // s, simulated
+};
+
+class DEMIR_API Transport : public Plugin {
+ public:
+  static constexpr plugin::Kind kind = plugin::Kind::transport;
+  ~Transport() override;
+
+  // Opens endpoints for the robots whose agents run in this process. `robots` lists every robot
+  // of the team (for broadcast); `local` those attached here.
+  virtual void open(const std::vector<std::string>& robots, const std::vector<std::string>& local,
+                    const TransportEnvironment& env, std::uint64_t seed) = 0;
+  virtual void send(const Envelope& message) = 0;
+  // Messages for `robot` due by env.now(), in per-sender order.
+  virtual std::vector<Envelope> receive(const std::string& robot) = 0;
+  // Simulated time of the next message still in flight, nullopt when nothing is.
+  [[nodiscard]] virtual std::optional<double> next_delivery() const = 0;
+  [[nodiscard]] virtual TransportStats stats() const = 0;
+  // Shuts down; messages still in flight are dropped and counted.
+  virtual void close() = 0;
+};
+
+}  // namespace demir

@@ -1,0 +1,58 @@
+#pragma once
+// The one generic plugin mechanism under every kind. A plugin library exports exactly one
+// symbol, `demir_plugin_info` (through Boost.DLL), returning an Info whose first two fields are
+// a stable handshake: the loader reads them before it trusts anything else.
+#include <demir/core/export.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace demir {
+
+class Params;
+
+// Base of every object a plugin makes. The loader hands them out as shared_ptrs that keep the
+// plugin's library loaded for as long as the object lives.
+class DEMIR_API Plugin {
+ public:
+  virtual ~Plugin();
+  Plugin() = default;
+  Plugin(const Plugin&) = delete;
+  Plugin& operator=(const Plugin&) = delete;
+};
+
+namespace plugin {
+inline namespace v1 {
+
+// Bumped whenever Info, Plugin or any kind's interface changes incompatibly.
+inline constexpr std::uint32_t kAbiVersion = 1;
+
+enum class Kind : std::uint32_t {
+  task_type = 1,
+  cost_function = 2,
+  tie_break_rule = 3,
+  transport = 4,
+  world_model = 5,
+};
+DEMIR_API const char* to_string(Kind kind);
+DEMIR_API bool parse_kind(const std::string& name, Kind& out);
+
+using Factory = Plugin* (*)(const Params& params);
+
+struct Info {
+  std::uint32_t abi_version;  // kAbiVersion the plugin was built with; must stay first
+  std::uint32_t info_size;    // sizeof(Info) the plugin was built with; must stay second
+  Kind kind;
+  const char* id;              // e.g. "gpr"; what configs name
+  const char* version;         // the plugin's own version, e.g. "1.0.0"
+  const char* description;     // one line
+  const char* example_yaml;    // a YAML block with every parameter, its unit and its default
+  const char* demir_version;   // version of the SDK it was built against
+  Factory create;              // may throw demir::InputError for bad parameters
+};
+
+inline constexpr const char* kInfoSymbol = "demir_plugin_info";
+
+}  // namespace v1
+}  // namespace plugin
+}  // namespace demir

@@ -27,6 +27,12 @@ class ExecutionContext : public WorldView {
   [[nodiscard]] virtual const RobotState& state() const = 0;
   [[nodiscard]] virtual double dt() const = 0;  // s, length of this tick
   virtual void command(const RobotCommand& cmd) = 0;
+  // The gathering handshake. Each member's step() reports Progress::in_place once it stands
+  // where the task begins; the agent gathers these from every member (locally or by message)
+  // and, once all are in place, answers true here from then on (the runner's `task_started`).
+  // Task types do their joint work (counting work time, pushing) only while this is true.
+  // Default true: a context that does not gather (a test, a single robot) starts at once.
+  [[nodiscard]] virtual bool coalition_in_place() const { return true; }
 };
 
 struct Progress {
@@ -34,6 +40,9 @@ struct Progress {
   double fraction{0.0};  // 0..1, for progress reports
   int reqno_needed{0};   // > current reqno: the coalition is too small (e.g. the box does not move)
   std::string detail;    // why it failed, or what it is doing
+  // This robot stands where the task begins and waits for (or does) the joint work. Reported
+  // on every step from arrival on; see ExecutionContext::coalition_in_place().
+  bool in_place{false};
 };
 
 // One robot's share of executing a task. Made by the plugin: must not outlive its TaskType.

@@ -16,22 +16,28 @@ class WorldView {
   // Last known pose of an object, or nullopt when it is unknown or gone.
   [[nodiscard]] virtual std::optional<Pose2> object_pose(const std::string& id) const = 0;
   [[nodiscard]] virtual double now() const = 0;  // s, simulated
+  // False in a world without space (WorldModel::Features::spatial, e.g. `abstract`): locations
+  // mean nothing there, travel takes no time, and task types must not drive robots anywhere.
+  [[nodiscard]] virtual bool spatial() const { return true; }
 };
 
 // A WorldView over the scenario as declared: objects where the mission put them.
 class ScenarioView final : public WorldView {
  public:
-  explicit ScenarioView(const Scenario& s, double now = 0.0) : s_(s), now_(now) {}
+  explicit ScenarioView(const Scenario& s, double now = 0.0, bool spatial = true)
+      : s_(s), now_(now), spatial_(spatial) {}
   [[nodiscard]] const Scenario& scenario() const override { return s_; }
   [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override {
     const auto* o = s_.object(id);
     return o ? o->pose : std::nullopt;
   }
   [[nodiscard]] double now() const override { return now_; }
+  [[nodiscard]] bool spatial() const override { return spatial_; }
 
  private:
   const Scenario& s_;
   double now_;
+  bool spatial_;
 };
 
 }  // namespace demir

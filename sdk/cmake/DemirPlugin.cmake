@@ -1,10 +1,10 @@
-# demir_add_plugin(<target> SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir])
+# demir_add_plugin(<target> SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir] [NO_INSTALL])
 #
 # Builds a demir plugin: a MODULE library with hidden visibility, linked to the demir kernel,
 # placed where the loader looks (the build tree's plugin folder by default) and installed into
-# <prefix>/lib/demir/plugins. Works in the demir tree and out of tree after find_package(demir).
+# <prefix>/lib/demir/plugins (unless NO_INSTALL: test plugins). Works in the demir tree and out of tree after find_package(demir).
 function(demir_add_plugin target)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "demir_add_plugin(${target}): SOURCES is required")
   endif()
@@ -34,5 +34,7 @@ function(demir_add_plugin target)
     include(GNUInstallDirs)
     set(DEMIR_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/demir/plugins)
   endif()
-  install(TARGETS ${target} LIBRARY DESTINATION ${DEMIR_PLUGIN_INSTALL_DIR})
+  if(NOT ARG_NO_INSTALL)
+    install(TARGETS ${target} LIBRARY DESTINATION ${DEMIR_PLUGIN_INSTALL_DIR})
+  endif()
 endfunction()

@@ -3,6 +3,7 @@
 // Refusals are PluginErrors that say which id was asked for, which file, what mismatched, the
 // folders searched, and which ids exist (with the nearest suggested). It never crashes on a bad
 // file: a library that cannot be loaded is reported, not used.
+#include <demir/config/params.hpp>
 #include <demir/core/error.hpp>
 #include <demir/plugin/plugin.hpp>
 

@@ -52,6 +52,15 @@ class DEMIR_API Transport : public Plugin {
   [[nodiscard]] virtual TransportStats stats() const = 0;
   // Shuts down; messages still in flight are dropped and counted.
   virtual void close() = 0;
+
+  // Test seam for transports with a wire: puts `bytes` on the wire as if `robot`'s endpoint had
+  // sent them, so they go through the real decoding path (a bad frame must end up counted in
+  // stats().malformed, never crash). Returns false when the transport has no wire.
+  virtual bool inject_raw(const std::string& robot, const std::string& bytes) {
+    (void)robot;
+    (void)bytes;
+    return false;
+  }
 };
 
 }  // namespace demir

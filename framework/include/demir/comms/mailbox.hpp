@@ -1,0 +1,35 @@
+#pragma once
+// Messages scheduled for delivery, per receiver, released once simulated time reaches them.
+// Order: by delivery time, then sender id, then the sender's sequence number, so one sender's
+// messages keep their order and ties between senders break the same way on every run.
+#include <demir/core/export.hpp>
+#include <demir/interfaces/transport.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+namespace demir::comms {
+
+class DEMIR_API Mailbox {
+ public:
+  // `message.to` stays as sent ("" for a broadcast), so the receiver can tell the two apart.
+  void post(const std::string& receiver, double at, std::uint64_t seq, Envelope message);
+  // Messages for `robot` due by `now`, removed from the box.
+  std::vector<Envelope> take(const std::string& robot, double now);
+  [[nodiscard]] std::optional<double> next() const;  // earliest pending time
+  [[nodiscard]] std::size_t pending() const { return pending_; }
+  std::size_t clear();  // drops everything, returns how many
+
+ private:
+  using Key = std::tuple<double, std::string, std::uint64_t, std::uint64_t>;  // at, from, seq, arrival
+  std::unordered_map<std::string, std::map<Key, Envelope>> boxes_;
+  std::uint64_t arrivals_{0};  // separates the two copies of a duplicate
+  std::size_t pending_{0};
+};
+
+}  // namespace demir::comms

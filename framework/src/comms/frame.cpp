@@ -1,0 +1,121 @@
+#include <demir/comms/frame.hpp>
+#include <demir/core/error.hpp>
+
+#include <cmath>
+#include <cstring>
+
+namespace demir::comms {
+
+namespace {
+
+// Header layout (little-endian), kFrameHeaderSize bytes:
+//   0 'D'  1 'R'  2 version  3 kind  4 sender length  5 receiver length  6..7 reserved (0)
+//   8..15 seq (u64)  16..23 time (IEEE-754 f64)  24..27 payload length (u32)
+constexpr char kMagic0 = 'D', kMagic1 = 'R';
+
+void put_u64(char* p, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+void put_u32(char* p, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+std::uint64_t get_u64(const char* p) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(p[i])) << (8 * i);
+  return v;
+}
+std::uint32_t get_u32(const char* p) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
+  return v;
+}
+
+}  // namespace
+
+void encode(const Frame& f, std::string& out) {
+  if (f.from.size() > kMaxRobotIdSize || f.to.size() > kMaxRobotIdSize)
+    throw InputError("radio frame: robot id longer than " + std::to_string(kMaxRobotIdSize) + " bytes");
+  if (f.payload.size() > 0xFFFFFFFFULL) throw InputError("radio frame: payload above 4 GiB");
+  const std::size_t start = out.size();
+  out.resize(start + kFrameHeaderSize);
+  char* h = out.data() + start;
+  h[0] = kMagic0;
+  h[1] = kMagic1;
+  h[2] = static_cast<char>(kFrameVersion);
+  h[3] = static_cast<char>(f.kind);
+  h[4] = static_cast<char>(f.from.size());
+  h[5] = static_cast<char>(f.to.size());
+  h[6] = h[7] = 0;
+  put_u64(h + 8, f.seq);
+  std::uint64_t t;
+  static_assert(sizeof t == sizeof f.time);
+  std::memcpy(&t, &f.time, sizeof t);
+  put_u64(h + 16, t);
+  put_u32(h + 24, static_cast<std::uint32_t>(f.payload.size()));
+  out.append(f.from).append(f.to).append(f.payload);
+}
+
+std::string encode(const Frame& f) {
+  std::string out;
+  out.reserve(kFrameHeaderSize + f.from.size() + f.to.size() + f.payload.size());
+  encode(f, out);
+  return out;
+}
+
+std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::string& why) {
+  if (b.size() < kFrameHeaderSize) {
+    why = "truncated: " + std::to_string(b.size()) + " bytes, shorter than the " +
+          std::to_string(kFrameHeaderSize) + "-byte header";
+    return std::nullopt;
+  }
+  const char* h = b.data();
+  if (h[0] != kMagic0 || h[1] != kMagic1) {
+    why = "bad magic (not a demir radio frame)";
+    return std::nullopt;
+  }
+  const auto version = static_cast<std::uint8_t>(h[2]);
+  if (version != kFrameVersion) {
+    why = "unknown protocol version " + std::to_string(version) + " (this build speaks " +
+          std::to_string(kFrameVersion) + ")";
+    return std::nullopt;
+  }
+  const auto kind = static_cast<std::uint8_t>(h[3]);
+  if (kind != static_cast<std::uint8_t>(FrameKind::data) && kind != static_cast<std::uint8_t>(FrameKind::delivery)) {
+    why = "unknown frame kind " + std::to_string(kind);
+    return std::nullopt;
+  }
+  const std::size_t from_len = static_cast<unsigned char>(h[4]);
+  const std::size_t to_len = static_cast<unsigned char>(h[5]);
+  const std::size_t payload_len = get_u32(h + 24);
+  if (payload_len > max_payload) {
+    why = "oversized: payload of " + std::to_string(payload_len) + " bytes above the limit of " +
+          std::to_string(max_payload);
+    return std::nullopt;
+  }
+  const std::size_t want = kFrameHeaderSize + from_len + to_len + payload_len;
+  if (b.size() != want) {
+    why = (b.size() < want ? "truncated: " : "trailing bytes: ") + std::to_string(b.size()) +
+          " bytes where the header announces " + std::to_string(want);
+    return std::nullopt;
+  }
+  if (from_len == 0) {
+    why = "empty sender id";
+    return std::nullopt;
+  }
+  Frame f;
+  f.kind = static_cast<FrameKind>(kind);
+  f.seq = get_u64(h + 8);
+  const std::uint64_t t = get_u64(h + 16);
+  std::memcpy(&f.time, &t, sizeof t);
+  if (!std::isfinite(f.time) || f.time < 0.0) {
+    why = "time is not a finite, non-negative number of seconds";
+    return std::nullopt;
+  }
+  const char* p = h + kFrameHeaderSize;
+  f.from.assign(p, from_len);
+  f.to.assign(p + from_len, to_len);
+  f.payload.assign(p + from_len + to_len, payload_len);
+  return f;
+}
+
+}  // namespace demir::comms

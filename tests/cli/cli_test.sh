@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The demir command as a user meets it: output and exit status (0 ok, 2 bad input, 1 failure).
+# Usage: cli_test.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR
+set -u
+demir=$1 plugins=$2 src=$3
+export DEMIR_PLUGIN_PATH=$plugins
+failures=0 passed=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+# expect STATUS PATTERN -- COMMAND...: runs COMMAND, checks its exit status and that its
+# combined output matches the extended regular expression PATTERN.
+expect() {
+  local want=$1 pattern=$2; shift 3
+  local out status
+  out=$("$@" 2>&1); status=$?
+  if [[ $status != "$want" ]]; then
+    echo "FAIL: '$*' exited $status, expected $want"; echo "$out" | head -20; failures=$((failures + 1)); return
+  fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL: '$*' output lacks /$pattern/"; echo "$out" | head -20; failures=$((failures + 1)); return
+  fi
+  passed=$((passed + 1))
+}
+
+expect 0 "Subcommands:" -- "$demir" --help
+expect 0 "describe" -- "$demir" plugins --help
+expect 0 "^gpr +tie_break_rule +1\.0\.0" -- "$demir" plugins
+expect 0 "\"id\": \"gpr\"" -- "$demir" plugins --json --kind tie_break_rule
+expect 0 "cost_epsilon: 1.0e-9" -- "$demir" plugins describe gpr
+expect 2 "no plugin with id 'gp'; did you mean 'gpr'\?" -- "$demir" plugins describe gp
+expect 2 "unknown plugin kind 'physics'" -- "$demir" plugins --kind physics
+expect 2 "(The following argument was not expected|unknown|Unexpected)" -- "$demir" no-such-command
+
+echo "$passed passed, $failures failed"
+[[ $failures == 0 ]]

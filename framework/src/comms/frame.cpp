@@ -80,7 +80,7 @@ std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::st
     return std::nullopt;
   }
   const auto kind = static_cast<std::uint8_t>(h[3]);
-  if (kind != static_cast<std::uint8_t>(FrameKind::data) && kind != static_cast<std::uint8_t>(FrameKind::delivery)) {
+  if (kind < static_cast<std::uint8_t>(FrameKind::data) || kind > static_cast<std::uint8_t>(FrameKind::hello)) {
     why = "unknown frame kind " + std::to_string(kind);
     return std::nullopt;
   }

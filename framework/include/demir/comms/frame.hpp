@@ -19,6 +19,7 @@ inline constexpr std::size_t kMaxRobotIdSize = 255;
 enum class FrameKind : std::uint8_t {
   data = 1,      // robot -> radio: `time` is the simulated send time
   delivery = 2,  // radio -> robot: `time` is the simulated time it may be taken
+  hello = 3,     // robot -> radio, once on connecting, so the radio knows it can be reached
 };
 
 struct Frame {

@@ -1,0 +1,404 @@
+// `zmq_radio`: the Transport over real ZeroMQ sockets, with the radio emulated by the shared
+// model (demir/comms). Topology (docs/transport.md): one ROUTER, the radio hub, and one DEALER
+// per robot whose routing identity is the robot id. A robot's DEALER sends a data frame to the
+// hub at once; the hub decides range, loss, latency and bandwidth in simulated time and
+// forwards a delivery frame, stamped with the time it may be taken, to each receiver's DEALER,
+// which holds it until the clock gets there.
+//
+// Determinism: decisions depend on (seed, sender, seq, receiver) and on each sender's own frame
+// order, which one DEALER pipe preserves. In `bind` mode, every call that observes the radio
+// (receive, next_delivery, stats, close) first settles: it waits, by count, until every frame
+// this process put on the wire has gone through the hub and reached its local receivers, so the
+// result never depends on how fast the sockets were.
+#include <demir/comms/frame.hpp>
+#include <demir/comms/mailbox.hpp>
+#include <demir/comms/radio_model.hpp>
+#include <demir/sdk/register.hpp>
+
+#include <spdlog/spdlog.h>
+#include <zmq.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace {
+
+using demir::comms::Frame;
+using demir::comms::FrameKind;
+
+// A printable form of a routing identity, which may be binary for anonymous peers.
+std::string printable(std::string_view id) {
+  std::string out;
+  for (unsigned char c : id) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+std::string unique_inproc() {
+  static std::atomic<std::uint64_t> n{0};
+  return "inproc://demir-radio-" + std::to_string(n++);
+}
+
+class ZmqRadio final : public demir::Transport {
+ public:
+  explicit ZmqRadio(const demir::Params& params) {
+    params.allow({"range", "loss", "loss_at_range", "latency", "jitter", "bandwidth", "queue", "duplicate",
+                  "max_payload", "endpoint", "mode", "timeout"});
+    radio_ = demir::comms::RadioParams::read(params);
+    endpoint_ = params.string("endpoint", "");
+    const std::string mode = params.string("mode", "bind");
+    if (mode != "bind" && mode != "connect")
+      params.fail("mode", "'mode' must be 'bind' (this process hosts the radio hub) or 'connect' (robots join a hub elsewhere), got '" + mode + "'");
+    hosts_hub_ = mode == "bind";
+    if (endpoint_.empty()) {
+      if (!hosts_hub_) params.fail("mode", "'mode: connect' needs an 'endpoint' (e.g. tcp://127.0.0.1:5555)");
+      endpoint_ = unique_inproc();
+    }
+    if (endpoint_.rfind("inproc://", 0) != 0 && endpoint_.rfind("tcp://", 0) != 0 && endpoint_.rfind("ipc://", 0) != 0)
+      params.fail("endpoint", "'endpoint' must start with inproc://, tcp:// or ipc://, got '" + endpoint_ + "'");
+    if (!hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0)
+      params.fail("endpoint", "an inproc:// endpoint only works within one transport; use tcp:// with 'mode: connect'");
+    timeout_ = params.number("timeout", 5.0, "s");
+    if (timeout_ <= 0.0) params.fail("timeout", "'timeout' must be > 0 s");
+  }
+
+  ~ZmqRadio() override { close(); }
+
+  void open(const std::vector<std::string>& robots, const std::vector<std::string>& local,
+            const demir::TransportEnvironment& env, std::uint64_t seed) override {
+    close();
+    for (const auto& r : robots)
+      if (r.empty() || r.size() > demir::comms::kMaxRobotIdSize || r[0] == '\0')
+        throw demir::InputError("transport 'zmq_radio': robot id '" + printable(r) +
+                                "' cannot be a routing identity (1..255 bytes, not starting with a zero byte)");
+    robots_ = robots;
+    env_ = &env;
+    model_.emplace(radio_, seed);
+    context_.emplace(1);
+    try {
+      if (hosts_hub_) {
+        hub_.emplace(*context_, zmq::socket_type::router);
+        tune(*hub_);
+        hub_->set(zmq::sockopt::router_mandatory, 1);
+        hub_->bind(endpoint_);
+        bound_ = hub_->get(zmq::sockopt::last_endpoint);  // resolves tcp://host:* to the real port
+      } else {
+        bound_ = endpoint_;
+      }
+      for (const auto& r : local) {
+        if (std::find(robots_.begin(), robots_.end(), r) == robots_.end())
+          throw demir::InputError("transport 'zmq_radio': local robot '" + r + "' is not in the team");
+        Local& l = locals_[r];
+        l.socket.emplace(*context_, zmq::socket_type::dealer);
+        tune(*l.socket);
+        l.socket->set(zmq::sockopt::routing_id, r);
+        l.socket->connect(bound_);
+        buffer_.clear();
+        demir::comms::encode(Frame{FrameKind::hello, 0, 0.0, r, {}, {}}, buffer_);
+        l.socket->send(zmq::buffer(buffer_), zmq::send_flags::none);
+      }
+      open_ = true;
+      if (hub_) await_hellos();
+    } catch (const zmq::error_t& e) {
+      const std::string what = e.what();
+      close();
+      throw demir::InputError("transport 'zmq_radio': cannot open endpoint '" + endpoint_ + "': " + what);
+    }
+  }
+
+  void send(const demir::Envelope& m) override {
+    if (!open_) {
+      ++stats_.dropped;
+      return;
+    }
+    const auto it = locals_.find(m.from);
+    if (it == locals_.end())
+      throw demir::InputError("transport 'zmq_radio': sender '" + m.from + "' is not a robot attached to this process");
+    if (m.payload.size() > radio_.max_payload) {
+      spdlog::warn("zmq_radio: '{}' sent {} bytes, above max_payload {}; dropped", m.from, m.payload.size(), radio_.max_payload);
+      ++stats_.dropped;
+      return;
+    }
+    ++stats_.sent;
+    stats_.bytes_sent += m.payload.size();
+    Frame f{FrameKind::data, it->second.seq++, env_->now(), m.from, m.to, m.payload};
+    buffer_.clear();
+    demir::comms::encode(f, buffer_);
+    put(it->second, buffer_);
+    // Settling in batches keeps memory bounded while still letting the sockets pipeline.
+    if (hub_expected_ >= kBatch) settle();
+  }
+
+  std::vector<demir::Envelope> receive(const std::string& robot) override {
+    if (!open_) return {};
+    settle();
+    auto got = mailbox_.take(robot, env_->now());
+    stats_.delivered += got.size();
+    return got;
+  }
+
+  // Observing the radio settles it first; the sockets are state the caller cannot see, so doing
+  // this in a const function changes nothing observable except making the answer exact.
+  [[nodiscard]] std::optional<double> next_delivery() const override {
+    const_cast<ZmqRadio*>(this)->settle();
+    return mailbox_.next();
+  }
+  [[nodiscard]] demir::TransportStats stats() const override {
+    const_cast<ZmqRadio*>(this)->settle();
+    return stats_;
+  }
+
+  void close() override {
+    if (!context_) return;
+    if (open_) settle();
+    stats_.dropped += mailbox_.clear();
+    locals_.clear();  // sockets close here, with linger 0
+    hub_.reset();
+    context_.reset();
+    hub_expected_ = 0;
+    open_ = false;
+  }
+
+  bool inject_raw(const std::string& robot, const std::string& bytes) override {
+    const auto it = locals_.find(robot);
+    if (!open_ || it == locals_.end()) return false;
+    put(it->second, bytes);
+    return true;
+  }
+
+ private:
+  static constexpr std::uint64_t kBatch = 512;
+
+  struct Local {
+    std::optional<zmq::socket_t> socket;
+    std::uint64_t seq{0};       // next sequence number of this sender
+    std::uint64_t expected{0};  // delivery frames the local hub sent here, not yet read
+  };
+
+  static void tune(zmq::socket_t& s) {
+    // Unbounded queues: the radio, not the socket, decides what is dropped (see settle()).
+    s.set(zmq::sockopt::sndhwm, 0);
+    s.set(zmq::sockopt::rcvhwm, 0);
+    s.set(zmq::sockopt::linger, 0);
+  }
+
+  void put(Local& l, std::string_view bytes) {
+    l.socket->send(zmq::buffer(bytes.data(), bytes.size()), zmq::send_flags::none);
+    if (hosts_hub_) ++hub_expected_;
+  }
+
+  void malformed(std::string_view where, std::string_view peer, const std::string& why) {
+    ++stats_.malformed;
+    // Every refusal is logged until it gets noisy, then one in a thousand.
+    if (stats_.malformed <= 20 || stats_.malformed % 1000 == 0)
+      spdlog::warn("zmq_radio: dropped malformed frame at {} from '{}' ({} so far): {}", where, printable(peer),
+                   stats_.malformed, why);
+  }
+
+  // Reads every part of the current message; false when nothing was waiting.
+  static bool read_parts(zmq::socket_t& s, std::vector<zmq::message_t>& parts) {
+    parts.clear();
+    zmq::message_t msg;
+    if (!s.recv(msg, zmq::recv_flags::dontwait)) return false;
+    bool more = msg.more();
+    parts.push_back(std::move(msg));
+    while (more) {
+      zmq::message_t next;
+      (void)s.recv(next, zmq::recv_flags::none);  // the rest of a multipart message is already here
+      more = next.more();
+      parts.push_back(std::move(next));
+    }
+    return true;
+  }
+
+  // The ROUTER can route to a peer only once its connection is through; until then a delivery
+  // would be dropped, and whether it is would depend on socket timing. So open() waits until
+  // every local robot's hello has reached the hub.
+  void await_hellos() {
+    std::set<std::string> waiting;
+    for (const auto& [robot, l] : locals_) waiting.insert(robot);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+    std::vector<zmq::message_t> parts;
+    while (!waiting.empty()) {
+      if (!read_parts(*hub_, parts)) {
+        if (std::chrono::steady_clock::now() > deadline) {
+          close();
+          throw demir::InputError("transport 'zmq_radio': robots did not reach the hub at '" + bound_ + "' within " +
+                                  std::to_string(timeout_) + " s");
+        }
+        wait_readable();
+        continue;
+      }
+      const std::string identity(parts[0].to_string_view());
+      std::string why;
+      std::optional<Frame> f;
+      if (parts.size() == 2) f = demir::comms::decode(parts[1].to_string_view(), radio_.max_payload, why);
+      if (waiting.count(identity) && f && f->kind == FrameKind::hello && f->from == identity) {
+        waiting.erase(identity);
+      } else {
+        hub_frame(parts);  // a remote robot already talking
+      }
+    }
+  }
+
+  // One frame at the hub: [sender identity][data frame].
+  void hub_frame(std::vector<zmq::message_t>& parts) {
+    const std::string_view identity = parts[0].to_string_view();
+    if (locals_.count(std::string(identity)) && hub_expected_ > 0) --hub_expected_;
+    if (parts.size() != 2) {
+      malformed("hub", identity, "expected one frame after the identity, got " + std::to_string(parts.size() - 1));
+      return;
+    }
+    std::string why;
+    auto f = demir::comms::decode(parts[1].to_string_view(), radio_.max_payload, why);
+    if (!f) return malformed("hub", identity, why);
+    if (f->kind == FrameKind::hello && f->from == identity) return;  // a remote robot joining
+    if (f->kind != FrameKind::data) return malformed("hub", identity, "a delivery frame, or a hello naming another robot, sent to the radio");
+    if (f->from != identity)
+      return malformed("hub", identity, "sender field '" + printable(f->from) + "' does not match the connection");
+
+    receivers_.clear();
+    if (f->to.empty()) {
+      for (const auto& r : robots_)
+        if (r != f->from) receivers_.push_back(r);
+    } else if (std::find(robots_.begin(), robots_.end(), f->to) != robots_.end()) {
+      receivers_.push_back(f->to);
+    } else {
+      ++stats_.dropped;
+      return;
+    }
+    const auto out = model_->transmit(f->from, f->seq, f->time, f->payload.size(), receivers_, *env_);
+    stats_.dropped += out.dropped;
+    for (const auto& c : out.deliveries) {
+      Frame d{FrameKind::delivery, f->seq, c.at, f->from, f->to, {}};
+      buffer_.clear();
+      // Encoding with an empty payload then appending avoids copying the payload twice.
+      demir::comms::encode(d, buffer_);
+      patch_payload(buffer_, f->payload);
+      for (int k = 0; k < c.copies; ++k) {
+        try {
+          hub_->send(zmq::buffer(c.receiver), zmq::send_flags::sndmore);
+          hub_->send(zmq::buffer(buffer_), zmq::send_flags::none);
+        } catch (const zmq::error_t& e) {
+          if (e.num() != EHOSTUNREACH) throw;
+          ++stats_.dropped;  // a receiver whose process is not connected (yet)
+          continue;
+        }
+        if (auto l = locals_.find(c.receiver); l != locals_.end()) ++l->second.expected;
+      }
+    }
+  }
+
+  static void patch_payload(std::string& frame, const std::string& payload) {
+    const auto n = static_cast<std::uint32_t>(payload.size());
+    for (int i = 0; i < 4; ++i) frame[24 + i] = static_cast<char>((n >> (8 * i)) & 0xFF);
+    frame += payload;
+  }
+
+  // One frame at a robot: [delivery frame].
+  void robot_frame(const std::string& robot, Local& l, std::vector<zmq::message_t>& parts) {
+    if (l.expected > 0) --l.expected;
+    if (parts.size() != 1) return malformed(robot, "hub", "expected one frame, got " + std::to_string(parts.size()));
+    std::string why;
+    auto f = demir::comms::decode(parts[0].to_string_view(), radio_.max_payload, why);
+    if (!f) return malformed(robot, "hub", why);
+    if (f->kind != FrameKind::delivery) return malformed(robot, "hub", "a data frame sent to a robot");
+    mailbox_.post(robot, f->time, f->seq, demir::Envelope{std::move(f->from), std::move(f->to), std::move(f->payload)});
+  }
+
+  // Moves everything this process put on the wire through the hub to its receivers.
+  void settle() {
+    if (!open_) return;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+    std::vector<zmq::message_t> parts;
+    for (;;) {
+      bool progressed = false;
+      if (hub_)
+        while (read_parts(*hub_, parts)) {
+          hub_frame(parts);
+          progressed = true;
+        }
+      bool waiting = hub_expected_ > 0;
+      for (auto& [robot, l] : locals_) {
+        while (read_parts(*l.socket, parts)) {
+          robot_frame(robot, l, parts);
+          progressed = true;
+        }
+        waiting = waiting || l.expected > 0;
+      }
+      if (!waiting) return;
+      if (progressed) continue;
+      if (std::chrono::steady_clock::now() > deadline) {
+        spdlog::error("zmq_radio: frames still on the wire after {} s; counting them as dropped", timeout_);
+        stats_.dropped += hub_expected_;
+        hub_expected_ = 0;
+        for (auto& [robot, l] : locals_) {
+          stats_.dropped += l.expected;
+          l.expected = 0;
+        }
+        return;
+      }
+      wait_readable();
+    }
+  }
+
+  void wait_readable() {
+    polls_.clear();
+    if (hub_) polls_.push_back({hub_->handle(), 0, ZMQ_POLLIN, 0});
+    for (auto& [robot, l] : locals_) polls_.push_back({l.socket->handle(), 0, ZMQ_POLLIN, 0});
+    zmq::poll(polls_.data(), polls_.size(), std::chrono::milliseconds(10));
+  }
+
+  demir::comms::RadioParams radio_;
+  std::string endpoint_, bound_;
+  bool hosts_hub_{true};
+  double timeout_{5.0};
+
+  std::optional<zmq::context_t> context_;
+  std::optional<zmq::socket_t> hub_;
+  std::map<std::string, Local> locals_;  // ordered: settle() visits robots in a fixed order
+  std::vector<zmq::pollitem_t> polls_;
+  std::uint64_t hub_expected_{0};  // frames local robots sent that the hub has not read yet
+
+  std::optional<demir::comms::RadioModel> model_;
+  demir::comms::Mailbox mailbox_;
+  std::vector<std::string> robots_, receivers_;
+  std::string buffer_;
+  const demir::TransportEnvironment* env_{nullptr};
+  demir::TransportStats stats_;
+  bool open_{false};
+};
+
+}  // namespace
+
+DEMIR_REGISTER_TRANSPORT(ZmqRadio, "zmq_radio", "1.0.0",
+                         "Radio emulation (range, loss, latency, jitter, bandwidth) over real ZeroMQ sockets, inproc or tcp",
+                         R"(transport:
+  id: zmq_radio
+  params:
+    range: 0.0            # m; no delivery between robots farther apart (default 0 = unlimited)
+    loss: 0.0             # probability in [0, 1] that a copy is lost at distance 0 (default 0)
+    loss_at_range: 0.0    # probability at distance = range, linear in between (default: same as loss; needs range)
+    latency: 0.0          # s, delay of every copy (default 0: receivable in the same round)
+    jitter: 0.0           # s, extra delay uniform in [0, jitter]; never reorders one sender (default 0)
+    bandwidth: 0.0        # bytes/s each robot can put on air; messages queue behind each other (default 0 = unlimited)
+    queue: 1048576        # bytes a robot may have waiting for air; more is dropped (default 1048576)
+    duplicate: 0.0        # probability in [0, 1] that a delivered copy arrives twice (default 0; for tests)
+    max_payload: 1048576  # bytes; larger sends are dropped, larger frames counted malformed (default 1048576)
+    endpoint: ""          # inproc://NAME, tcp://HOST:PORT (PORT may be *), ipc://PATH (default "": a private inproc endpoint)
+    mode: bind            # bind = host the radio hub here; connect = robots join a hub at endpoint (default bind)
+    timeout: 5.0          # s of wall time to wait for frames on the wire before counting them dropped (default 5)
+)")

@@ -29,7 +29,8 @@ expect 0 "\"id\": \"gpr\"" -- "$demir" plugins --json --kind tie_break_rule
 expect 0 "cost_epsilon: 1.0e-9" -- "$demir" plugins describe gpr
 expect 2 "no plugin with id 'gp'; did you mean 'gpr'\?" -- "$demir" plugins describe gp
 expect 2 "unknown plugin kind 'physics'" -- "$demir" plugins --kind physics
-expect 2 "(The following argument was not expected|unknown|Unexpected)" -- "$demir" no-such-command
+expect 2 "unknown command 'no-such-command'" -- "$demir" no-such-command
+expect 2 "unknown command 'plugin'; did you mean 'plugins'\?" -- "$demir" plugin
 
 echo "$passed passed, $failures failed"
 [[ $failures == 0 ]]

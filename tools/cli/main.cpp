@@ -25,6 +25,15 @@ int main(int argc, char** argv) {
   std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   std::map<std::string, std::function<int()>> run;
   for (auto& c : cmds) run[c.name] = c.setup(app);
+  if (argc > 1 && argv[1][0] != '-' && !run.contains(argv[1])) {
+    std::vector<std::string> names;
+    for (const auto& c : cmds) names.push_back(c.name);
+    std::string msg = std::string("demir: unknown command '") + argv[1] + "'";
+    const std::string near = demir::nearest(argv[1], names);
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    std::cerr << msg << "\nRun demir --help for the list of commands.\n";
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -4,6 +4,7 @@
 // keeps one and updates it from messages); selection reads it and never keeps a reference.
 #include <demir/mission/mission.hpp>
 #include <demir/mission/task.hpp>
+#include <demir/mission/team.hpp>
 
 #include <cstdint>
 #include <limits>

@@ -53,7 +53,8 @@ class DEMIR_API DptssSelector {
   void on_robot_added(const BeliefSnapshot& s, int robot);     // robot == s.robots.size() - 1
   void on_robot_failed(const BeliefSnapshot& s, int robot);    // s.robots[robot].alive == false
   void on_costs_changed(const BeliefSnapshot& s);              // self moved: every cost may differ
-  void on_capacity_changed(const BeliefSnapshot& s);           // s.curcs changed (nothing cached)
+  // curcs and now are read at decide() time: changing them needs no call. When self's own
+  // commitment (robots[self].task) changes, call on_task_changed for the old and the new task.
 
   // Algorithms 2 and 3 on the maintained sets. Requires rebuild().
   [[nodiscard]] Decision decide(const BeliefSnapshot& s) const;
@@ -69,6 +70,10 @@ class DEMIR_API DptssSelector {
   [[nodiscard]] std::vector<int> active_tasks() const;    // S_R order (cost, then index)
   [[nodiscard]] std::vector<int> inactive_tasks() const;  // ascending index
   [[nodiscard]] std::vector<int> critical_list() const;   // L_C, P_ct descending, then index
+  // Tasks in execution by others that self could join (suitable, predecessors achieved), ascending.
+  [[nodiscard]] std::vector<int> joinable_tasks() const;
+  // Alive robots other than self that fit at least one slot of `task`.
+  [[nodiscard]] int other_suitable_robots(int task) const;
   // S_R (Algorithm 1): T_A by (cost, index), then T_I by (estimated completion time, index).
   // A topological order of T_E. Costs O(n log n); not needed by decide().
   [[nodiscard]] std::vector<int> rough_schedule(const BeliefSnapshot& s) const;
@@ -76,8 +81,9 @@ class DEMIR_API DptssSelector {
   // Bytes the selector holds per mission (for the <= 256 B/task budget, with the snapshot's).
   [[nodiscard]] std::size_t memory_bytes() const;
 
+  struct State;  // opaque; public only so the implementation's helpers can name it
+
  private:
-  struct State;
   DptssOptions options_;
   std::unique_ptr<State> state_;
 };

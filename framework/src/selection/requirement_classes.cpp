@@ -1,0 +1,147 @@
+#include "requirement_classes.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace demir::selection::detail {
+
+std::vector<int> counts_for(const Requirement& r, int reqno) {
+  std::vector<int> c = r.counts;
+  int delta = reqno - r.reqno;
+  if (delta > 0 && !c.empty()) c.front() += delta;
+  for (std::size_t k = 0; delta < 0 && k < c.size(); ++k) {
+    const int take = std::min(c[k], -delta);
+    c[k] -= take;
+    delta += take;
+  }
+  return c;
+}
+
+namespace {
+
+bool fits(const std::vector<int>& have, const std::vector<int>& need) {
+  return std::includes(have.begin(), have.end(), need.begin(), need.end());
+}
+
+// Max flow source -> profile (alive) -> slot (count) -> sink on a graph of a few dozen nodes:
+// a robot fills at most one slot, so the slots can be staffed iff the flow equals reqno.
+int max_matching(const std::vector<int>& supply, const std::vector<int>& demand,
+                 const std::vector<std::vector<char>>& fit) {
+  const std::size_t P = supply.size(), S = demand.size();
+  const std::size_t N = P + S + 2, src = P + S, dst = P + S + 1;
+  std::vector<std::vector<int>> cap(N, std::vector<int>(N, 0));
+  for (std::size_t p = 0; p < P; ++p) cap[src][p] = supply[p];
+  for (std::size_t s = 0; s < S; ++s) cap[P + s][dst] = demand[s];
+  for (std::size_t p = 0; p < P; ++p)
+    for (std::size_t s = 0; s < S; ++s)
+      if (fit[p][s]) cap[p][P + s] = supply[p];
+  int flow = 0;
+  std::vector<std::size_t> parent(N);
+  for (;;) {
+    std::fill(parent.begin(), parent.end(), N);
+    parent[src] = src;
+    std::vector<std::size_t> queue{src};
+    for (std::size_t q = 0; q < queue.size() && parent[dst] == N; ++q)
+      for (std::size_t v = 0; v < N; ++v)
+        if (parent[v] == N && cap[queue[q]][v] > 0) {
+          parent[v] = queue[q];
+          queue.push_back(v);
+        }
+    if (parent[dst] == N) return flow;
+    int push = cap[parent[dst]][dst];
+    for (std::size_t v = dst; v != src; v = parent[v]) push = std::min(push, cap[parent[v]][v]);
+    for (std::size_t v = dst; v != src; v = parent[v]) {
+      cap[parent[v]][v] -= push;
+      cap[v][parent[v]] += push;
+    }
+    flow += push;
+  }
+}
+
+}  // namespace
+
+ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
+  const std::vector<int> counts = counts_for(r, reqno);
+  const std::size_t S = counts.size(), P = profiles_.size();
+  std::vector<std::vector<char>> fit(P, std::vector<char>(S, 0));
+  std::vector<int> supply(P);
+  ClassInfo info;
+  for (std::size_t p = 0; p < P; ++p) {
+    supply[p] = profiles_[p].alive;
+    bool any = false;
+    // A slot whose count dropped to 0 has no place to fill: nobody fits it.
+    for (std::size_t k = 0; k < S; ++k)
+      any |= (fit[p][k] = counts[k] > 0 && fits(profiles_[p].caps, r.slot_caps[k])) != 0;
+    if (any) info.others += profiles_[p].alive;
+  }
+  for (std::size_t k = 0; k < S; ++k) {
+    if (!fit[static_cast<std::size_t>(self_profile_)][k]) continue;
+    info.suitable = true;
+    int fitting = 0;
+    for (std::size_t p = 0; p < P; ++p)
+      if (fit[p][k]) fitting += profiles_[p].alive;
+    info.pct = std::max(info.pct, static_cast<double>(counts[k]) / fitting);  // fitting >= 1: self
+  }
+  if (info.suitable) --info.others;
+  int need = 0;
+  for (int c : counts) need += c;
+  info.executable = reqno <= need && max_matching(supply, counts, fit) >= need;
+  return info;
+}
+
+std::vector<char> RequirementClasses::set_team(const MissionGraph& g, const BeliefSnapshot& s) {
+  const bool fresh = g_ != &g;
+  if (fresh) {
+    g_ = &g;
+    keys_.clear();
+    extra_.clear();
+    infos_.clear();
+    for (std::uint32_t r = 0; r < g.reqs.size(); ++r) keys_.emplace_back(r, g.reqs[r].reqno);
+  }
+  std::map<std::vector<int>, int> ids;
+  profiles_.clear();
+  self_profile_ = -1;
+  for (std::size_t k = 0; k < s.robots.size(); ++k) {
+    const auto& robot = s.robots[k];
+    const bool self = static_cast<int>(k) == s.self;
+    if (!robot.alive && !self) continue;  // self is running, so it counts whatever others believe
+    std::vector<int> caps;
+    for (const auto& c : robot.capabilities)
+      if (const auto it = g.cap_ids.find(c); it != g.cap_ids.end()) caps.push_back(it->second);
+    std::sort(caps.begin(), caps.end());
+    caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
+    const auto [it, added] = ids.emplace(caps, static_cast<int>(profiles_.size()));
+    if (added) profiles_.push_back({std::move(caps), 0});
+    ++profiles_[static_cast<std::size_t>(it->second)].alive;
+    if (self) self_profile_ = it->second;
+  }
+  std::vector<char> changed(keys_.size(), 1);
+  infos_.resize(keys_.size());
+  for (std::size_t c = 0; c < keys_.size(); ++c) {
+    const ClassInfo next = compute(g.reqs[keys_[c].first], keys_[c].second);
+    changed[c] = fresh || !(next == infos_[c]);
+    infos_[c] = next;
+  }
+  return changed;
+}
+
+std::uint32_t RequirementClasses::class_of(const MissionGraph& g, std::uint32_t task, int reqno) {
+  const std::uint32_t r = g.req[task];
+  if (keys_[r].second == reqno) return r;
+  const std::uint64_t key = (static_cast<std::uint64_t>(r) << 32) | static_cast<std::uint32_t>(reqno);
+  const auto [it, added] = extra_.emplace(key, static_cast<std::uint32_t>(keys_.size()));
+  if (added) {
+    keys_.emplace_back(r, reqno);
+    infos_.push_back(compute(g.reqs[r], reqno));
+  }
+  return it->second;
+}
+
+std::size_t RequirementClasses::memory_bytes() const {
+  std::size_t b = sizeof(*this) + keys_.capacity() * sizeof(keys_[0]) + infos_.capacity() * sizeof(ClassInfo) +
+                  extra_.size() * (sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 * sizeof(void*));
+  for (const auto& p : profiles_) b += sizeof(p) + p.caps.capacity() * sizeof(int);
+  return b;
+}
+
+}  // namespace demir::selection::detail

@@ -1,0 +1,5 @@
+find_package(cppzmq REQUIRED)
+add_executable(bench_transport transport_bench.cpp)
+target_link_libraries(bench_transport PRIVATE demir::demir cppzmq benchmark::benchmark)
+demir_warnings(bench_transport)
+add_dependencies(bench_transport zmq_radio)

@@ -2,7 +2,8 @@
 // same run (docs/performance.md, "Transport (ZeroMQ radio)"). Everything runs on one thread, as
 // the simulation runner drives the transport: send a batch, then receive it.
 // The radio path is two socket hops (robot DEALER -> hub ROUTER -> robot DEALER) plus encoding
-// and the emulation; the baseline is one PUSH -> PULL hop of the same payload.
+// and the emulation, with frames of one round coalesced into one ZeroMQ message per link; the
+// baselines are one PUSH -> PULL hop of the same payloads, one message each and coalesced.
 #include <demir/config/params.hpp>
 #include <demir/interfaces/transport.hpp>
 #include <demir/plugin/loader.hpp>
@@ -72,6 +73,30 @@ void BM_RawPushPull(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kBatch);
 }
 
+// The same payloads packed back to back into one message per batch, as the radio coalesces:
+// what the sockets alone cost at that message count, so the emulation's own cost shows.
+void BM_RawPushPullCoalesced(benchmark::State& state) {
+  Raw raw(static_cast<int>(state.range(0)));
+  const std::string payload(static_cast<std::size_t>(state.range(1)), 'x');
+  std::string batch;
+  zmq::message_t in;
+  for (auto _ : state) {
+    batch.clear();
+    int messages = 0;
+    for (int i = 0; i < kBatch; ++i) {
+      batch += payload;
+      if (batch.size() >= 64 * 1024 || i == kBatch - 1) {
+        raw.push.send(zmq::buffer(batch), zmq::send_flags::none);
+        batch.clear();
+        ++messages;
+      }
+    }
+    for (int i = 0; i < messages; ++i) (void)raw.pull.recv(in, zmq::recv_flags::none);
+    benchmark::DoNotOptimize(in.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+
 void BM_ZmqRadio(benchmark::State& state) {
   Radio radio(static_cast<int>(state.range(0)));
   const demir::Envelope m{"a", "b", std::string(static_cast<std::size_t>(state.range(1)), 'x')};
@@ -127,6 +152,7 @@ void args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_RawPushPull)->Apply(args)->MinTime(0.3)->UseRealTime();
+BENCHMARK(BM_RawPushPullCoalesced)->Apply(args)->MinTime(0.3)->UseRealTime();
 BENCHMARK(BM_ZmqRadio)->Apply(args)->MinTime(0.3)->UseRealTime();
 BENCHMARK(BM_RawPushPullLatency)->Apply(args)->MinTime(0.3)->UseRealTime();
 BENCHMARK(BM_ZmqRadioLatency)->Apply(args)->MinTime(0.3)->UseRealTime();

@@ -1,5 +1,6 @@
 // What only the ZeroMQ radio does: real tcp between two transports (as two processes would),
 // raw bytes from a foreign socket, bandwidth and range over the wire, determinism.
+#include <demir/comms/frame.hpp>
 #include <demir/config/params.hpp>
 #include <demir/interfaces/transport.hpp>
 #include <demir/plugin/loader.hpp>
@@ -119,6 +120,30 @@ TEST(ZmqRadio, ForeignSocketBytesAreCountedNotFatal) {
   EXPECT_TRUE(eventually([&] { return t->stats().malformed == 3; })) << t->stats().malformed;
   t->send({"a", "b", "still fine"});
   EXPECT_EQ(t->receive("b").size(), 1u);
+}
+
+TEST(ZmqRadio, GoodFramesBeforeDamageInOneMessageStillArrive) {
+  // Frames travel back to back in one ZeroMQ message; damage loses only what cannot be delimited.
+  demir::PluginLoader loader;
+  Env env;
+  auto t = make(loader, "{}");
+  t->open({"a", "b"}, {"a", "b"}, env, 1);
+  std::string message;
+  demir::comms::encode(demir::comms::FrameKind::data, 0, 0.0, "a", "b", "first", message);
+  demir::comms::encode(demir::comms::FrameKind::data, 1, 0.0, "a", "b", "second", message);
+  message += "DR\x01";  // a third frame cut short
+  ASSERT_TRUE(t->inject_raw("a", message));
+  const auto got = t->receive("b");
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].payload, "first");
+  EXPECT_EQ(got[1].payload, "second");
+  EXPECT_EQ(t->stats().malformed, 1u);
+  // A frame naming another sender than its connection is refused on its own.
+  std::string spoof;
+  demir::comms::encode(demir::comms::FrameKind::data, 2, 0.0, "b", "a", "not from b", spoof);
+  ASSERT_TRUE(t->inject_raw("a", spoof));
+  EXPECT_TRUE(t->receive("a").empty());
+  EXPECT_EQ(t->stats().malformed, 2u);
 }
 
 TEST(ZmqRadio, BandwidthDelaysOverTheWire) {

@@ -32,28 +32,31 @@ std::uint32_t get_u32(const char* p) {
 
 }  // namespace
 
-void encode(const Frame& f, std::string& out) {
-  if (f.from.size() > kMaxRobotIdSize || f.to.size() > kMaxRobotIdSize)
+void encode(FrameKind kind, std::uint64_t seq, double time, std::string_view from, std::string_view to,
+            std::string_view payload, std::string& out) {
+  if (from.size() > kMaxRobotIdSize || to.size() > kMaxRobotIdSize)
     throw InputError("radio frame: robot id longer than " + std::to_string(kMaxRobotIdSize) + " bytes");
-  if (f.payload.size() > 0xFFFFFFFFULL) throw InputError("radio frame: payload above 4 GiB");
+  if (payload.size() > 0xFFFFFFFFULL) throw InputError("radio frame: payload above 4 GiB");
   const std::size_t start = out.size();
   out.resize(start + kFrameHeaderSize);
   char* h = out.data() + start;
   h[0] = kMagic0;
   h[1] = kMagic1;
   h[2] = static_cast<char>(kFrameVersion);
-  h[3] = static_cast<char>(f.kind);
-  h[4] = static_cast<char>(f.from.size());
-  h[5] = static_cast<char>(f.to.size());
+  h[3] = static_cast<char>(kind);
+  h[4] = static_cast<char>(from.size());
+  h[5] = static_cast<char>(to.size());
   h[6] = h[7] = 0;
-  put_u64(h + 8, f.seq);
+  put_u64(h + 8, seq);
   std::uint64_t t;
-  static_assert(sizeof t == sizeof f.time);
-  std::memcpy(&t, &f.time, sizeof t);
+  static_assert(sizeof t == sizeof time);
+  std::memcpy(&t, &time, sizeof t);
   put_u64(h + 16, t);
-  put_u32(h + 24, static_cast<std::uint32_t>(f.payload.size()));
-  out.append(f.from).append(f.to).append(f.payload);
+  put_u32(h + 24, static_cast<std::uint32_t>(payload.size()));
+  out.append(from).append(to).append(payload);
 }
+
+void encode(const Frame& f, std::string& out) { encode(f.kind, f.seq, f.time, f.from, f.to, f.payload, out); }
 
 std::string encode(const Frame& f) {
   std::string out;
@@ -62,7 +65,8 @@ std::string encode(const Frame& f) {
   return out;
 }
 
-std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::string& why) {
+std::optional<FrameView> decode_prefix(std::string_view b, std::size_t max_payload, std::string& why,
+                                       std::size_t& size) {
   if (b.size() < kFrameHeaderSize) {
     why = "truncated: " + std::to_string(b.size()) + " bytes, shorter than the " +
           std::to_string(kFrameHeaderSize) + "-byte header";
@@ -93,16 +97,15 @@ std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::st
     return std::nullopt;
   }
   const std::size_t want = kFrameHeaderSize + from_len + to_len + payload_len;
-  if (b.size() != want) {
-    why = (b.size() < want ? "truncated: " : "trailing bytes: ") + std::to_string(b.size()) +
-          " bytes where the header announces " + std::to_string(want);
+  if (b.size() < want) {
+    why = "truncated: " + std::to_string(b.size()) + " bytes where the header announces " + std::to_string(want);
     return std::nullopt;
   }
   if (from_len == 0) {
     why = "empty sender id";
     return std::nullopt;
   }
-  Frame f;
+  FrameView f;
   f.kind = static_cast<FrameKind>(kind);
   f.seq = get_u64(h + 8);
   const std::uint64_t t = get_u64(h + 16);
@@ -112,10 +115,22 @@ std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::st
     return std::nullopt;
   }
   const char* p = h + kFrameHeaderSize;
-  f.from.assign(p, from_len);
-  f.to.assign(p + from_len, to_len);
-  f.payload.assign(p + from_len + to_len, payload_len);
+  f.from = std::string_view(p, from_len);
+  f.to = std::string_view(p + from_len, to_len);
+  f.payload = std::string_view(p + from_len + to_len, payload_len);
+  size = want;
   return f;
+}
+
+std::optional<Frame> decode(std::string_view b, std::size_t max_payload, std::string& why) {
+  std::size_t size = 0;
+  const auto v = decode_prefix(b, max_payload, why, size);
+  if (!v) return std::nullopt;
+  if (size != b.size()) {
+    why = "trailing bytes: " + std::to_string(b.size()) + " bytes where the header announces " + std::to_string(size);
+    return std::nullopt;
+  }
+  return Frame{v->kind, v->seq, v->time, std::string(v->from), std::string(v->to), std::string(v->payload)};
 }
 
 }  // namespace demir::comms

@@ -3,7 +3,9 @@
 // per robot whose routing identity is the robot id. A robot's DEALER sends a data frame to the
 // hub at once; the hub decides range, loss, latency and bandwidth in simulated time and
 // forwards a delivery frame, stamped with the time it may be taken, to each receiver's DEALER,
-// which holds it until the clock gets there.
+// which holds it until the clock gets there. Frames bound for the same socket in one round are
+// sent back to back in one ZeroMQ message (up to kCoalesce bytes), as a radio driver batches
+// packets: per-message socket costs, not bytes, dominate at these sizes.
 //
 // Determinism: decisions depend on (seed, sender, seq, receiver) and on each sender's own frame
 // order, which one DEALER pipe preserves. In `bind` mode, every call that observes the radio
@@ -106,9 +108,9 @@ class ZmqRadio final : public demir::Transport {
         tune(*l.socket);
         l.socket->set(zmq::sockopt::routing_id, r);
         l.socket->connect(bound_);
-        buffer_.clear();
-        demir::comms::encode(Frame{FrameKind::hello, 0, 0.0, r, {}, {}}, buffer_);
-        l.socket->send(zmq::buffer(buffer_), zmq::send_flags::none);
+        std::string hello;
+        demir::comms::encode(FrameKind::hello, 0, 0.0, r, {}, {}, hello);
+        l.socket->send(zmq::buffer(hello), zmq::send_flags::none);
       }
       open_ = true;
       if (hub_) await_hellos();
@@ -132,14 +134,19 @@ class ZmqRadio final : public demir::Transport {
       ++stats_.dropped;
       return;
     }
+    if (m.to.size() > demir::comms::kMaxRobotIdSize) {
+      ++stats_.dropped;  // cannot name a robot
+      return;
+    }
     ++stats_.sent;
     stats_.bytes_sent += m.payload.size();
-    Frame f{FrameKind::data, it->second.seq++, env_->now(), m.from, m.to, m.payload};
-    buffer_.clear();
-    demir::comms::encode(f, buffer_);
-    put(it->second, buffer_);
-    // Settling in batches keeps memory bounded while still letting the sockets pipeline.
-    if (hub_expected_ >= kBatch) settle();
+    Local& l = it->second;
+    demir::comms::encode(FrameKind::data, l.seq++, env_->now(), m.from, m.to, m.payload, l.out.bytes);
+    ++l.out.frames;
+    // Without a local hub nobody settles this side, so frames leave at once.
+    if (!hosts_hub_ || l.out.bytes.size() >= kCoalesce) flush(l);
+    // Settling now and then bounds the memory held in socket queues.
+    if (hub_expected_ >= kSettleEvery) settle();
   }
 
   std::vector<demir::Envelope> receive(const std::string& robot) override {
@@ -166,6 +173,7 @@ class ZmqRadio final : public demir::Transport {
     if (open_) settle();
     stats_.dropped += mailbox_.clear();
     locals_.clear();  // sockets close here, with linger 0
+    outbox_.clear();
     hub_.reset();
     context_.reset();
     hub_expected_ = 0;
@@ -175,17 +183,25 @@ class ZmqRadio final : public demir::Transport {
   bool inject_raw(const std::string& robot, const std::string& bytes) override {
     const auto it = locals_.find(robot);
     if (!open_ || it == locals_.end()) return false;
-    put(it->second, bytes);
+    flush(it->second);  // keep this robot's order on the wire
+    it->second.socket->send(zmq::buffer(bytes), zmq::send_flags::none);
+    if (hosts_hub_) ++hub_expected_;
     return true;
   }
 
  private:
-  static constexpr std::uint64_t kBatch = 512;
+  static constexpr std::size_t kCoalesce = 64 * 1024;  // bytes per ZeroMQ message, at most (but one frame)
+  static constexpr std::uint64_t kSettleEvery = 64;    // messages on the wire before send() settles
 
+  struct Pending {
+    std::string bytes;        // frames back to back
+    std::uint64_t frames{0};  // how many
+  };
   struct Local {
     std::optional<zmq::socket_t> socket;
     std::uint64_t seq{0};       // next sequence number of this sender
-    std::uint64_t expected{0};  // delivery frames the local hub sent here, not yet read
+    std::uint64_t expected{0};  // messages the local hub sent here, not yet read
+    Pending out;                // data frames not yet on the wire
   };
 
   static void tune(zmq::socket_t& s) {
@@ -195,9 +211,28 @@ class ZmqRadio final : public demir::Transport {
     s.set(zmq::sockopt::linger, 0);
   }
 
-  void put(Local& l, std::string_view bytes) {
-    l.socket->send(zmq::buffer(bytes.data(), bytes.size()), zmq::send_flags::none);
+  void flush(Local& l) {
+    if (l.out.frames == 0) return;
+    l.socket->send(zmq::buffer(l.out.bytes), zmq::send_flags::none);
     if (hosts_hub_) ++hub_expected_;
+    l.out.bytes.clear();
+    l.out.frames = 0;
+  }
+
+  void flush_hub() {
+    for (auto& [receiver, out] : outbox_) {
+      if (out.frames == 0) continue;
+      try {
+        hub_->send(zmq::buffer(receiver), zmq::send_flags::sndmore);
+        hub_->send(zmq::buffer(out.bytes), zmq::send_flags::none);
+        if (auto l = locals_.find(receiver); l != locals_.end()) ++l->second.expected;
+      } catch (const zmq::error_t& e) {
+        if (e.num() != EHOSTUNREACH) throw;
+        stats_.dropped += out.frames;  // a receiver whose process is not connected (yet)
+      }
+      out.bytes.clear();
+      out.frames = 0;
+    }
   }
 
   void malformed(std::string_view where, std::string_view peer, const std::string& why) {
@@ -244,97 +279,102 @@ class ZmqRadio final : public demir::Transport {
       }
       const std::string identity(parts[0].to_string_view());
       std::string why;
-      std::optional<Frame> f;
-      if (parts.size() == 2) f = demir::comms::decode(parts[1].to_string_view(), radio_.max_payload, why);
-      if (waiting.count(identity) && f && f->kind == FrameKind::hello && f->from == identity) {
+      std::size_t size = 0;
+      std::optional<demir::comms::FrameView> f;
+      if (parts.size() == 2) f = demir::comms::decode_prefix(parts[1].to_string_view(), radio_.max_payload, why, size);
+      if (waiting.count(identity) && f && f->kind == FrameKind::hello && f->from == identity &&
+          size == parts[1].size()) {
         waiting.erase(identity);
       } else {
-        hub_frame(parts);  // a remote robot already talking
+        hub_message(parts);  // a remote robot already talking
       }
     }
+    flush_hub();
   }
 
-  // One frame at the hub: [sender identity][data frame].
-  void hub_frame(std::vector<zmq::message_t>& parts) {
+  // One message at the hub: [sender identity][data frames back to back].
+  void hub_message(std::vector<zmq::message_t>& parts) {
     const std::string_view identity = parts[0].to_string_view();
-    if (locals_.count(std::string(identity)) && hub_expected_ > 0) --hub_expected_;
+    if (hub_expected_ > 0 && locals_.count(std::string(identity))) --hub_expected_;
     if (parts.size() != 2) {
-      malformed("hub", identity, "expected one frame after the identity, got " + std::to_string(parts.size() - 1));
+      malformed("hub", identity, "expected one part after the identity, got " + std::to_string(parts.size() - 1));
       return;
     }
+    std::string_view rest = parts[1].to_string_view();
     std::string why;
-    auto f = demir::comms::decode(parts[1].to_string_view(), radio_.max_payload, why);
-    if (!f) return malformed("hub", identity, why);
-    if (f->kind == FrameKind::hello && f->from == identity) return;  // a remote robot joining
-    if (f->kind != FrameKind::data) return malformed("hub", identity, "a delivery frame, or a hello naming another robot, sent to the radio");
-    if (f->from != identity)
-      return malformed("hub", identity, "sender field '" + printable(f->from) + "' does not match the connection");
+    do {
+      std::size_t size = 0;
+      const auto f = demir::comms::decode_prefix(rest, radio_.max_payload, why, size);
+      if (!f) return malformed("hub", identity, why);  // the rest cannot be delimited
+      rest.remove_prefix(size);
+      hub_frame(identity, *f);
+    } while (!rest.empty());
+  }
 
+  void hub_frame(std::string_view identity, const demir::comms::FrameView& f) {
+    if (f.from != identity)
+      return malformed("hub", identity, "sender field '" + printable(f.from) + "' does not match the connection");
+    if (f.kind == FrameKind::hello) return;  // a remote robot joining
+    if (f.kind != FrameKind::data) return malformed("hub", identity, "a delivery frame sent to the radio");
+
+    const std::string from(f.from);
     receivers_.clear();
-    if (f->to.empty()) {
+    if (f.to.empty()) {
       for (const auto& r : robots_)
-        if (r != f->from) receivers_.push_back(r);
-    } else if (std::find(robots_.begin(), robots_.end(), f->to) != robots_.end()) {
-      receivers_.push_back(f->to);
+        if (r != from) receivers_.push_back(r);
+    } else if (std::find(robots_.begin(), robots_.end(), f.to) != robots_.end()) {
+      receivers_.emplace_back(f.to);
     } else {
       ++stats_.dropped;
       return;
     }
-    const auto out = model_->transmit(f->from, f->seq, f->time, f->payload.size(), receivers_, *env_);
+    const auto out = model_->transmit(from, f.seq, f.time, f.payload.size(), receivers_, *env_);
     stats_.dropped += out.dropped;
     for (const auto& c : out.deliveries) {
-      Frame d{FrameKind::delivery, f->seq, c.at, f->from, f->to, {}};
-      buffer_.clear();
-      // Encoding with an empty payload then appending avoids copying the payload twice.
-      demir::comms::encode(d, buffer_);
-      patch_payload(buffer_, f->payload);
+      Pending& p = outbox_[c.receiver];
       for (int k = 0; k < c.copies; ++k) {
-        try {
-          hub_->send(zmq::buffer(c.receiver), zmq::send_flags::sndmore);
-          hub_->send(zmq::buffer(buffer_), zmq::send_flags::none);
-        } catch (const zmq::error_t& e) {
-          if (e.num() != EHOSTUNREACH) throw;
-          ++stats_.dropped;  // a receiver whose process is not connected (yet)
-          continue;
-        }
-        if (auto l = locals_.find(c.receiver); l != locals_.end()) ++l->second.expected;
+        demir::comms::encode(FrameKind::delivery, f.seq, c.at, f.from, f.to, f.payload, p.bytes);
+        ++p.frames;
       }
+      if (p.bytes.size() >= kCoalesce) flush_hub();
     }
   }
 
-  static void patch_payload(std::string& frame, const std::string& payload) {
-    const auto n = static_cast<std::uint32_t>(payload.size());
-    for (int i = 0; i < 4; ++i) frame[24 + i] = static_cast<char>((n >> (8 * i)) & 0xFF);
-    frame += payload;
-  }
-
-  // One frame at a robot: [delivery frame].
-  void robot_frame(const std::string& robot, Local& l, std::vector<zmq::message_t>& parts) {
+  // One message at a robot: [delivery frames back to back].
+  void robot_message(const std::string& robot, Local& l, std::vector<zmq::message_t>& parts) {
     if (l.expected > 0) --l.expected;
-    if (parts.size() != 1) return malformed(robot, "hub", "expected one frame, got " + std::to_string(parts.size()));
+    if (parts.size() != 1) return malformed(robot, "hub", "expected one part, got " + std::to_string(parts.size()));
+    std::string_view rest = parts[0].to_string_view();
     std::string why;
-    auto f = demir::comms::decode(parts[0].to_string_view(), radio_.max_payload, why);
-    if (!f) return malformed(robot, "hub", why);
-    if (f->kind != FrameKind::delivery) return malformed(robot, "hub", "a data frame sent to a robot");
-    mailbox_.post(robot, f->time, f->seq, demir::Envelope{std::move(f->from), std::move(f->to), std::move(f->payload)});
+    do {
+      std::size_t size = 0;
+      const auto f = demir::comms::decode_prefix(rest, radio_.max_payload, why, size);
+      if (!f) return malformed(robot, "hub", why);
+      rest.remove_prefix(size);
+      if (f->kind != FrameKind::delivery) return malformed(robot, "hub", "a data or hello frame sent to a robot");
+      mailbox_.post(robot, f->time, f->seq, demir::Envelope{std::string(f->from), std::string(f->to), std::string(f->payload)});
+    } while (!rest.empty());
   }
 
   // Moves everything this process put on the wire through the hub to its receivers.
   void settle() {
     if (!open_) return;
+    for (auto& [robot, l] : locals_) flush(l);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
     std::vector<zmq::message_t> parts;
     for (;;) {
       bool progressed = false;
-      if (hub_)
+      if (hub_) {
         while (read_parts(*hub_, parts)) {
-          hub_frame(parts);
+          hub_message(parts);
           progressed = true;
         }
+        flush_hub();
+      }
       bool waiting = hub_expected_ > 0;
       for (auto& [robot, l] : locals_) {
         while (read_parts(*l.socket, parts)) {
-          robot_frame(robot, l, parts);
+          robot_message(robot, l, parts);
           progressed = true;
         }
         waiting = waiting || l.expected > 0;
@@ -342,7 +382,7 @@ class ZmqRadio final : public demir::Transport {
       if (!waiting) return;
       if (progressed) continue;
       if (std::chrono::steady_clock::now() > deadline) {
-        spdlog::error("zmq_radio: frames still on the wire after {} s; counting them as dropped", timeout_);
+        spdlog::error("zmq_radio: messages still on the wire after {} s; counting them as dropped", timeout_);
         stats_.dropped += hub_expected_;
         hub_expected_ = 0;
         for (auto& [robot, l] : locals_) {
@@ -369,14 +409,14 @@ class ZmqRadio final : public demir::Transport {
 
   std::optional<zmq::context_t> context_;
   std::optional<zmq::socket_t> hub_;
-  std::map<std::string, Local> locals_;  // ordered: settle() visits robots in a fixed order
+  std::map<std::string, Local> locals_;     // ordered: settle() visits robots in a fixed order
+  std::map<std::string, Pending> outbox_;  // hub -> receiver frames not yet on the wire
   std::vector<zmq::pollitem_t> polls_;
-  std::uint64_t hub_expected_{0};  // frames local robots sent that the hub has not read yet
+  std::uint64_t hub_expected_{0};  // messages local robots sent that the hub has not read yet
 
   std::optional<demir::comms::RadioModel> model_;
   demir::comms::Mailbox mailbox_;
   std::vector<std::string> robots_, receivers_;
-  std::string buffer_;
   const demir::TransportEnvironment* env_{nullptr};
   demir::TransportStats stats_;
   bool open_{false};

@@ -31,9 +31,27 @@ struct Frame {
   std::string payload;
 };
 
+// A decoded frame whose ids and payload point into the bytes it was read from.
+struct FrameView {
+  FrameKind kind{FrameKind::data};
+  std::uint64_t seq{0};
+  double time{0.0};
+  std::string_view from, to, payload;
+};
+
 // Appends the encoded frame to `out`. Ids longer than kMaxRobotIdSize are refused (InputError).
 DEMIR_API void encode(const Frame& frame, std::string& out);
 DEMIR_API std::string encode(const Frame& frame);
+
+// Appends a frame without building a Frame first (ids and payload are copied once).
+DEMIR_API void encode(FrameKind kind, std::uint64_t seq, double time, std::string_view from, std::string_view to,
+                      std::string_view payload, std::string& out);
+
+// The frame at the start of `bytes` (several frames may be sent back to back in one message);
+// `size` is set to its length in bytes. nullopt with `why` as for decode(), except that bytes
+// after the frame are left for the next call.
+DEMIR_API std::optional<FrameView> decode_prefix(std::string_view bytes, std::size_t max_payload, std::string& why,
+                                                 std::size_t& size);
 
 // The frame in `bytes`, or nullopt with `why` set: truncated, oversized (payload above
 // `max_payload`), unknown version, bad magic, bad kind, trailing bytes, non-finite time.

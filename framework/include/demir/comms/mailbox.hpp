@@ -6,10 +6,9 @@
 #include <demir/interfaces/transport.hpp>
 
 #include <cstdint>
-#include <map>
+#include <limits>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -26,9 +25,19 @@ class DEMIR_API Mailbox {
   std::size_t clear();  // drops everything, returns how many
 
  private:
-  using Key = std::tuple<double, std::string, std::uint64_t, std::uint64_t>;  // at, from, seq, arrival
-  std::unordered_map<std::string, std::map<Key, Envelope>> boxes_;
-  std::uint64_t arrivals_{0};  // separates the two copies of a duplicate
+  struct Entry {
+    double at;
+    std::uint64_t seq;
+    std::uint64_t arrival;  // separates the two copies of a duplicate
+    Envelope message;
+  };
+  struct Box {
+    std::vector<Entry> entries;  // unsorted; sorted on the way out, when few are due
+    double earliest{std::numeric_limits<double>::infinity()};
+  };
+  std::unordered_map<std::string, Box> boxes_;
+  std::vector<Entry> due_;
+  std::uint64_t arrivals_{0};
   std::size_t pending_{0};
 };
 

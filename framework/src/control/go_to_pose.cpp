@@ -25,18 +25,29 @@ RobotCommand GoToPose::step(const RobotState& s) {
     // Turn first when the goal is behind; slow down near it so as not to overshoot.
     cmd.linear = opt_.max_speed * std::max(0.0, std::cos(err)) * std::min(1.0, dist / opt_.slow_radius);
     if (opt_.avoid && dist > opt_.avoid_off_radius) {
+      // How blocked the front is, and on which side: the closer the reading, the more the
+      // avoidance turn replaces the goal's pull, so the robot skirts what it sees.
       const std::size_t n = std::min(s.proximity.size(), s.proximity_angles.size());
-      double turn = 0.0, slow = 1.0;
+      double front = 0.0, left = 0.0, right = 0.0, side_left = 0.0, side_right = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         const double a = wrap_angle(s.proximity_angles[i]);
-        if (std::abs(a) >= M_PI / 2 + 1e-6 || s.proximity[i] >= opt_.avoid_range) continue;
+        if (std::abs(a) > M_PI / 2 + 1e-3 || s.proximity[i] >= opt_.avoid_range) continue;
         const double closeness = 1.0 - std::max(0.0, s.proximity[i]) / opt_.avoid_range;
-        // Steer away from the side that sees something; dead ahead, turn left.
-        turn += (a > 1e-9 ? -1.0 : 1.0) * closeness * std::cos(a);
-        if (std::abs(a) < M_PI / 3) slow = std::min(slow, 1.0 - closeness);
+        if (std::abs(a) >= M_PI / 2 - 1e-3) {
+          // Beside the robot: no block ahead, but do not let the goal turn it into the thing.
+          (a > 0 ? side_left : side_right) = std::max(a > 0 ? side_left : side_right, closeness);
+          continue;
+        }
+        front = std::max(front, closeness);
+        (a > 0 ? left : right) = std::max(a > 0 ? left : right, closeness);
       }
-      cmd.angular = std::clamp(cmd.angular + opt_.avoid_gain * turn, -opt_.max_turn, opt_.max_turn);
-      cmd.linear *= std::max(0.0, slow);
+      if (front > 0.0) {
+        const double away = right > left ? 1.0 : (left > right ? -1.0 : 1.0);  // a tie turns left
+        cmd.angular = std::clamp((1.0 - front) * cmd.angular + front * away * opt_.avoid_gain, -opt_.max_turn, opt_.max_turn);
+        cmd.linear *= 1.0 - front;
+      }
+      if (cmd.angular > 0) cmd.angular *= 1.0 - side_left;
+      if (cmd.angular < 0) cmd.angular *= 1.0 - side_right;
     }
     return cmd;
   }

@@ -44,7 +44,7 @@ RobotCommand PushObject::step(const RobotState& s) {
     if (along > -contact) {
       // On the wrong side: go round the object first, on the side the robot is on.
       const double side = rel.dot(left) >= 0 ? 1.0 : -1.0;
-      const Vec2 round = object_.position + left * side * (contact + opt_.approach_gap + 0.03) - dir * 0.5 * contact;
+      const Vec2 round = object_.position + left * side * (contact + opt_.approach_gap + 0.03) - dir * (contact + 0.01);
       go_ = GoToPose(round, std::nullopt, o);
       return go_.step(s);
     }

@@ -1,7 +1,9 @@
 #pragma once
 // Go to a position (and optionally a heading) while steering around what the IR sensors see.
-// Avoidance is a Braitenberg-style blend: near readings in front slow the robot and turn it away;
-// it is switched off close to the goal, where the thing in front is usually what we came for.
+// Avoidance blends, by how close the nearest front reading is, the goal's pull with a turn away
+// from the more blocked side, and slows down as much; the side sensors (±90°) do not block, so
+// the robot skirts an obstacle. It is off close to the goal, where what is in front is usually
+// what we came for.
 #include <demir/control/controller.hpp>
 
 #include <optional>
@@ -17,7 +19,7 @@ struct GoToPoseOptions {
   double slow_radius{0.1};          // m, speed falls linearly inside it
   bool avoid{true};                 // steer around IR readings
   double avoid_range{0.1};          // m, IR readings below this count (the sensor's range)
-  double avoid_gain{2.5};           // rad/s at zero range
+  double avoid_gain{2.0};           // rad/s, avoidance turn at zero range
   double avoid_off_radius{0.12};    // m, avoidance is off this close to the goal
 };
 

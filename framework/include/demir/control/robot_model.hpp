@@ -7,6 +7,7 @@
 #include <demir/interfaces/world_model.hpp>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,10 @@ struct DEMIR_API RobotModel {
   double camera_range{1.0};       // m, from the robot's centre
 
   // Khepera II sensor bearings (rad, counter-clockwise from the heading): six in front, two behind.
-  static constexpr std::array<double, 8> kIrBearings{1.5708, 0.7854, 0.1745, -0.1745, -0.7854, -1.5708, -2.9671, 2.9671};
+  // Degrees: 90, 45, 10, -10, -45, -90, -170, 170.
+  static constexpr double kDeg = M_PI / 180.0;
+  static constexpr std::array<double, 8> kIrBearings{90 * kDeg, 45 * kDeg, 10 * kDeg, -10 * kDeg,
+                                                     -45 * kDeg, -90 * kDeg, -170 * kDeg, 170 * kDeg};
 
   // Reads the keys above from `params` (defaults as written); refuses bad values with their location.
   static RobotModel from_params(const Params& params);

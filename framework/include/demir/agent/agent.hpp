@@ -1,0 +1,178 @@
+#pragma once
+// One robot's agent (Sec. IV-C, IV-D): beliefs, selection policy, Contract-Net negotiator,
+// executor and precaution routines. It sees the world only through its own RobotState and
+// others only through messages. The runner (or, later, a robot process) drives it:
+//
+//   step(now, dt, state, out)   once per tick: timeouts, heartbeat, execution, selection;
+//                               returns the RobotCommand for the next world step
+//   receive(now, inbox, out)    once per message round with what arrived
+//   quiet(now, out)             when a round delivered nothing: closes deadline-0 auctions
+//
+// Everything it says goes into `out` (messages to send, events to log). docs/allocation.md
+// gives every rule it follows.
+#include <demir/agent/belief_view.hpp>
+#include <demir/agent/beliefs.hpp>
+#include <demir/agent/event.hpp>
+#include <demir/agent/executor.hpp>
+#include <demir/config/run_config.hpp>
+#include <demir/interfaces/cost_function.hpp>
+#include <demir/interfaces/task_type.hpp>
+#include <demir/interfaces/tie_break_rule.hpp>
+#include <demir/protocol/message.hpp>
+#include <demir/selection/selection_policy.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace demir::agent {
+
+struct AgentSetup {
+  RobotSpec spec;
+  const Mission* mission{nullptr};  // indexed; outlives the agent
+  const Team* team{nullptr};
+  std::map<std::string, std::shared_ptr<TaskType>> task_types;          // by task type id
+  std::map<std::string, std::shared_ptr<CostFunction>> cost_functions;  // by task type id
+  std::shared_ptr<TieBreakRule> tie_break;
+  std::unique_ptr<selection::SelectionPolicy> policy;
+  AgentConfig config;
+  bool spatial{true};  // the world's Features::spatial
+};
+
+struct Outgoing {
+  std::string to;  // "" = broadcast
+  protocol::Message message;
+};
+
+struct Outbox {
+  std::vector<Outgoing> messages;
+  std::vector<Event> events;
+  std::vector<double> decision_us;  // wall-clock µs of each selection decision (not deterministic)
+};
+
+class DEMIR_API Agent {
+ public:
+  explicit Agent(AgentSetup setup);
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  RobotCommand step(double now, double dt, const RobotState& state, Outbox& out);
+  void receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out);
+  void quiet(double now, Outbox& out);
+
+  [[nodiscard]] const std::string& id() const { return setup_.spec.id; }
+  [[nodiscard]] bool busy() const { return cur_.has_value(); }
+  [[nodiscard]] std::string current_task() const;
+  [[nodiscard]] bool executing() const { return cur_ && cur_->started; }
+  [[nodiscard]] const Beliefs& beliefs() const { return beliefs_; }
+  [[nodiscard]] std::size_t open_auctions() const { return auctions_.size(); }
+
+ private:
+  class Costs;
+  struct Commitment {
+    int task{-1};
+    std::string auctioneer;  // who awarded it
+    std::uint64_t auction{0};
+    std::string leader;      // the auctioneer if a member, else the lowest member id
+    std::vector<std::string> members;  // sorted
+    double cost{0.0};
+    bool started{false};     // the coalition was in place: the leader said Start
+    bool in_place{false};    // this robot stands where the task begins
+    bool ready_sent{false};
+    double started_at{0.0};
+    std::set<std::string> ready;  // leader: members in place
+    std::unique_ptr<Executor> exec;
+  };
+  struct OwnAuction {
+    std::uint64_t id{0};
+    int task{-1};
+    int reqno{1};
+    double own_cost{0.0};
+    double deadline{0.0};  // absolute s; 0 = when the round is quiet
+    std::vector<std::string> keep;  // coalition kept when re-recruiting
+    std::map<std::string, protocol::Bid> bids;
+    bool awarding{false};
+    std::vector<std::string> members;  // awarded
+    std::set<std::string> accepted, declined;
+  };
+  struct HeardAuction {
+    protocol::Announce announce;
+    std::string auctioneer;
+    bool bid{false};
+  };
+
+  // messages
+  void send(const std::string& to, protocol::Body body, Outbox& out);
+  void emit(Event e, Outbox& out);
+  void handle(const protocol::Message& m, Outbox& out);
+  void on_announce(const std::string& from, const protocol::Announce& a, Outbox& out);
+  void on_bid(const std::string& from, const protocol::Bid& b);
+  void on_award(const std::string& from, const protocol::Award& a, Outbox& out);
+  void on_reply(const std::string& from, const protocol::Reply& r, Outbox& out);
+  void on_cancel(const std::string& from, const protocol::Cancel& c);
+  void on_ready(const std::string& from, const protocol::Ready& r, Outbox& out);
+  void on_start(const std::string& from, const protocol::Start& s);
+  void on_achieved(const protocol::Achieved& a);
+  void on_stop(const std::string& from, const protocol::Stop& s);
+  void on_failed(const std::string& from, const protocol::Failed& f);
+  void on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out);
+  void on_yield(const std::string& from, const protocol::Yield& y, Outbox& out);
+  void on_status(const std::string& from, double sent, const protocol::Status& s, Outbox& out);
+  void resolve_awards(Outbox& out);
+
+  // negotiation
+  void decide(Outbox& out);
+  void open_auction(int task, std::vector<std::string> keep, Outbox& out);
+  void close_auction(std::uint64_t id, Outbox& out);
+  void cancel_auction(std::uint64_t id, const std::string& reason, Outbox& out);
+  void award(OwnAuction& a, Outbox& out);
+  void formed(std::uint64_t id, Outbox& out);
+  void maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out);
+  void commit(int task, const std::string& auctioneer, std::uint64_t auction, std::vector<std::string> members,
+              double cost, bool as_next);
+  void maybe_start(Outbox& out);
+  void recruit(const std::string& reason, Outbox& out);
+  void finish_current(Outbox& out);
+
+  // precaution
+  void heartbeat(Outbox& out);
+  void check_timeouts(Outbox& out);
+  void lost_member(const std::string& robot, Outbox& out);
+  void drop_task(int task);  // forget any commitment or own auction for it, silently
+
+  // helpers
+  [[nodiscard]] bool suitable(const std::string& robot, int task) const;
+  [[nodiscard]] bool fits(const std::vector<std::string>& caps, const std::vector<std::string>& slot_caps,
+                          int task) const;
+  [[nodiscard]] std::vector<Slot> slots(int task) const;  // with run-time reqno applied
+  [[nodiscard]] std::optional<std::vector<std::string>> fill(int task, const std::vector<std::string>& keep,
+                                                             const std::vector<std::string>& ranked) const;
+  [[nodiscard]] double cost_from(int task, const Pose2& from) const;
+  [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
+  [[nodiscard]] double remaining(const Commitment& c) const;
+  [[nodiscard]] Pose2 final_pose(const Commitment& c) const;
+  [[nodiscard]] static std::string leader_of(const std::string& auctioneer, const std::vector<std::string>& members);
+  [[nodiscard]] const Task& task(int index) const { return setup_.mission->tasks()[static_cast<std::size_t>(index)]; }
+  [[nodiscard]] Commitment* commitment(int task);
+
+  AgentSetup setup_;
+  std::unique_ptr<Costs> costs_;
+  BeliefView view_;
+  Beliefs beliefs_;
+  double now_{0.0};
+  RobotState state_;
+  std::uint64_t seq_{0};
+  double next_heartbeat_{0.0};
+  bool dirty_{true};  // beliefs changed since the last decision
+  std::optional<Commitment> cur_, next_;
+  std::map<std::uint64_t, OwnAuction> auctions_;
+  std::map<std::pair<std::string, std::uint64_t>, HeardAuction> heard_;
+  std::vector<std::pair<std::string, protocol::Award>> pending_awards_;
+  std::map<int, double> retry_after_;  // task → earliest time to auction it again
+};
+
+}  // namespace demir::agent

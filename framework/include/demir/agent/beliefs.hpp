@@ -1,0 +1,74 @@
+#pragma once
+// What one robot believes (Sec. IV-C precaution information): every task's state, reqno,
+// precinfo and coalition, and every other robot's last known position, commitment and last
+// heard time. The task/robot part is kept directly as the selection's BeliefSnapshot, so a
+// decision needs no copy; what selection does not need sits in parallel vectors.
+#include <demir/core/geometry.hpp>
+#include <demir/selection/belief_snapshot.hpp>
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace demir::agent {
+
+struct RobotNews {
+  Vec2 position{Vec2::Zero()};
+  bool known_position{false};
+  double last_heard{0.0};   // s, simulated; 0 until first heard (every robot starts heard at 0)
+  double status_time{-1.0}; // s, time stamp of the newest status applied (older ones are stale)
+  bool executing{false};
+  bool presumed_failed{false};
+};
+
+class Beliefs {
+ public:
+  Beliefs(const Mission& mission, const Team& team, const std::string& self, const selection::CostOracle& costs);
+
+  [[nodiscard]] selection::BeliefSnapshot& snapshot() { return snap_; }
+  [[nodiscard]] const selection::BeliefSnapshot& snapshot() const { return snap_; }
+  [[nodiscard]] const Mission& mission() const { return *snap_.mission; }
+
+  [[nodiscard]] int task_index(const std::string& id) const { return snap_.mission->find(id); }
+  [[nodiscard]] int robot_index(const std::string& id) const;
+  [[nodiscard]] const std::string& robot_id(int index) const { return snap_.robots[static_cast<std::size_t>(index)].id; }
+  [[nodiscard]] const std::string& task_id(int index) const { return mission().tasks()[static_cast<std::size_t>(index)].id; }
+  [[nodiscard]] selection::TaskBelief& task(int index) { return snap_.tasks[static_cast<std::size_t>(index)]; }
+  [[nodiscard]] const selection::TaskBelief& task(int index) const { return snap_.tasks[static_cast<std::size_t>(index)]; }
+  [[nodiscard]] RobotNews& news(int robot) { return news_[static_cast<std::size_t>(robot)]; }
+  [[nodiscard]] const RobotNews& news(int robot) const { return news_[static_cast<std::size_t>(robot)]; }
+  [[nodiscard]] std::size_t robot_count() const { return snap_.robots.size(); }
+
+  [[nodiscard]] bool achieved(int task) const { return this->task(task).state() == TaskState::achieved; }
+  [[nodiscard]] bool predecessors_achieved(int task) const;
+  [[nodiscard]] bool alive(int robot) const { return snap_.robots[static_cast<std::size_t>(robot)].alive; }
+
+  // Final: returns false when it already was achieved.
+  bool mark_achieved(int task);
+  // The task is executed (or being gathered for) by `members` (robot ids); ignored once achieved.
+  void mark_in_execution(int task, const std::vector<std::string>& members, double cost, double eta);
+  // Nobody executes it any more; ignored once achieved.
+  void mark_open(int task);
+  void set_commitment(int robot, int task) { snap_.robots[static_cast<std::size_t>(robot)].task = task; }
+  // Presumed or known failed: out of every coalition; tasks left without members are open again.
+  // Returns the tasks that lost it.
+  std::vector<int> mark_failed(int robot);
+
+  // Duplicate suppression: true the first time (sender, seq) is seen. Reordered messages are
+  // accepted as long as they were never seen before.
+  bool first_time(const std::string& sender, std::uint64_t seq);
+
+ private:
+  selection::BeliefSnapshot snap_;
+  std::vector<RobotNews> news_;
+  std::map<std::string, int> robot_index_;
+  struct Seen {
+    std::uint64_t floor{0};  // every seq <= floor was seen
+    std::set<std::uint64_t> above;
+  };
+  std::map<std::string, Seen> seen_;
+};
+
+}  // namespace demir::agent

@@ -1,0 +1,51 @@
+#pragma once
+// The simulation runner: loads the run's plugins, owns the WorldModel, the Transport and one
+// Agent per robot, steps simulated time, runs message rounds until quiet before time advances,
+// injects failures, and writes events.jsonl, summary.json and trajectories.csv (docs/events.md).
+#include <demir/agent/event.hpp>
+#include <demir/config/run_config.hpp>
+#include <demir/interfaces/transport.hpp>
+#include <demir/plugin/loader.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace demir::sim {
+
+// A robot that stops for good at simulated time `at` (failure injection).
+struct Failure {
+  std::string robot;
+  double at{0.0};  // s
+};
+
+struct RunOptions {
+  std::filesystem::path out_dir;      // where the three files go; empty = write nothing
+  std::vector<Failure> failures;
+  double trajectory_period{0.5};      // s between trajectory rows (0 = every step)
+  bool deterministic_summary{false};  // leave the wall-clock decision timings out of summary.json
+  bool progress{false};               // throttled progress line on stderr
+  std::shared_ptr<Transport> transport;  // used instead of the configured one (scripted tests)
+  int max_rounds{1000};               // message rounds per instant before the runner moves on
+};
+
+struct RunResult {
+  bool achieved{false};
+  std::string reason;  // achieved | unachievable: ... | time limit
+  double end_time{0.0};
+  double completion_time{0.0};  // s, last achievement (or end_time when not achieved)
+  std::size_t tasks_total{0}, tasks_achieved{0};
+  TransportStats transport;
+  std::uint64_t refused{0};  // received payloads the codec refused
+  std::vector<agent::Event> events;
+};
+
+// Throws InputErrors for a config the plugins refuse (unknown task type, bad relinfo, bad
+// failure injection), PluginError when a plugin cannot be loaded.
+DEMIR_API RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& loader);
+
+// The events.jsonl line of one event (docs/events.md).
+DEMIR_API std::string to_json_line(const agent::Event& e);
+
+}  // namespace demir::sim

@@ -1,0 +1,309 @@
+// The agent's tick, message dispatch and cost helpers. Negotiation is in negotiator.cpp, the
+// precaution routines in precaution.cpp; docs/allocation.md explains the rules.
+#include <demir/agent/agent.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace demir::agent {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+class Agent::Costs final : public selection::CostOracle {
+ public:
+  explicit Costs(const Agent& a) : a_(a) {}
+  [[nodiscard]] double cost(int task) const override {
+    if (a_.cur_ && a_.cur_->task == task) return a_.remaining(*a_.cur_);
+    return a_.my_cost(task);
+  }
+  [[nodiscard]] double join_cost(int task) const override { return a_.cost_from(task, a_.state_.pose); }
+
+ private:
+  const Agent& a_;
+};
+
+Agent::Agent(AgentSetup setup)
+    : setup_(std::move(setup)),
+      costs_(std::make_unique<Costs>(*this)),
+      view_(setup_.mission->scenario, setup_.spatial),
+      beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_) {
+  if (setup_.spec.start) state_.pose = *setup_.spec.start;
+}
+
+Agent::~Agent() = default;
+
+std::string Agent::current_task() const { return cur_ ? task(cur_->task).id : std::string(); }
+
+void Agent::send(const std::string& to, protocol::Body body, Outbox& out) {
+  protocol::Message m;
+  m.sender = id();
+  m.seq = ++seq_;
+  m.time = now_;
+  m.body = std::move(body);
+  out.messages.push_back({to, std::move(m)});
+}
+
+void Agent::emit(Event e, Outbox& out) {
+  e.t = now_;
+  out.events.push_back(std::move(e));
+}
+
+RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox& out) {
+  now_ = now;
+  state_ = state;
+  view_.set_now(now);
+  view_.perceive(state);
+  auto& me = beliefs_.news(beliefs_.snapshot().self);
+  me.position = state.pose.position, me.known_position = true, me.last_heard = now;
+  beliefs_.snapshot().now = now;
+
+  check_timeouts(out);
+  if (now >= next_heartbeat_) heartbeat(out);
+
+  RobotCommand cmd;
+  if (cur_ && cur_->exec) {
+    auto& c = *cur_;
+    const Progress p = c.exec->step(state, dt);
+    cmd = c.exec->last_command();
+    const int reqno = beliefs_.task(c.task).reqno;
+    if (p.status == Progress::Status::failed) {
+      const std::string reason = p.detail.empty() ? "execution failed" : p.detail;
+      emit({.type = "task_failed", .task = task(c.task).id, .robots = c.members, .reason = reason}, out);
+      send("", protocol::Failed{task(c.task).id, c.members, reason}, out);
+      retry_after_[c.task] = now + setup_.config.heartbeat_period;
+      beliefs_.mark_open(c.task);
+      finish_current(out);
+    } else if (p.reqno_needed > reqno) {
+      emit({.type = "reqno_changed", .task = task(c.task).id, .robots = {id()}, .reqno = p.reqno_needed,
+            .previous = reqno},
+           out);
+      send("", protocol::ReqnoChange{task(c.task).id, p.reqno_needed, reqno}, out);
+      beliefs_.task(c.task).reqno = p.reqno_needed;
+      c.exec->mutable_task().slots = slots(c.task);
+      if (c.leader == id()) recruit("reqno increased", out);
+    } else if (p.status == Progress::Status::achieved && c.started && c.leader == id()) {
+      // Only the leader's execution decides, so a coalition reports its task achieved once.
+      emit({.type = "task_achieved", .task = task(c.task).id, .robots = c.members}, out);
+      send("", protocol::Achieved{task(c.task).id, c.members}, out);
+      beliefs_.mark_achieved(c.task);
+      finish_current(out);
+    } else if (p.in_place && !c.in_place) {
+      c.in_place = true;
+      if (c.leader == id()) {
+        c.ready.insert(id());
+        maybe_start(out);
+      } else {
+        send(c.leader, protocol::Ready{task(c.task).id, c.leader}, out);
+        c.ready_sent = true;
+      }
+    }
+  }
+
+  for (auto it = auctions_.begin(); it != auctions_.end();) {
+    const auto id = it++->first;
+    const auto& a = auctions_.at(id);
+    if (!a.awarding && a.deadline > 0 && now >= a.deadline) close_auction(id, out);
+  }
+  decide(out);
+  return cmd;
+}
+
+void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out) {
+  now_ = now;
+  view_.set_now(now);
+  for (const auto& m : inbox) {
+    if (m.sender == id() || !beliefs_.first_time(m.sender, m.seq)) continue;
+    const int r = beliefs_.robot_index(m.sender);
+    if (r < 0) continue;  // not of this team
+    auto& n = beliefs_.news(r);
+    n.last_heard = std::max(n.last_heard, now);
+    if (n.presumed_failed) {
+      // It speaks again: the presumption was wrong (a partition or a long silence).
+      n.presumed_failed = false;
+      beliefs_.snapshot().robots[static_cast<std::size_t>(r)].alive = true;
+      dirty_ = true;
+    }
+    handle(m, out);
+  }
+  resolve_awards(out);
+}
+
+void Agent::quiet(double now, Outbox& out) {
+  now_ = now;
+  std::vector<std::uint64_t> due;
+  for (const auto& [id, a] : auctions_)
+    if (!a.awarding && a.deadline <= 0) due.push_back(id);
+  for (auto id : due) close_auction(id, out);
+}
+
+void Agent::handle(const protocol::Message& m, Outbox& out) {
+  using namespace protocol;
+  const auto& from = m.sender;
+  std::visit(
+      [&](const auto& b) {
+        using T = std::decay_t<decltype(b)>;
+        if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, out);
+        else if constexpr (std::is_same_v<T, Bid>) on_bid(from, b);
+        else if constexpr (std::is_same_v<T, Award>) on_award(from, b, out);
+        else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
+        else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b);
+        else if constexpr (std::is_same_v<T, Ready>) on_ready(from, b, out);
+        else if constexpr (std::is_same_v<T, Start>) on_start(from, b);
+        else if constexpr (std::is_same_v<T, Stop>) on_stop(from, b);
+        else if constexpr (std::is_same_v<T, Achieved>) on_achieved(b);
+        else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
+        else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);
+        else if constexpr (std::is_same_v<T, Yield>) on_yield(from, b, out);
+        else if constexpr (std::is_same_v<T, Status>) on_status(from, m.time, b, out);
+      },
+      m.body);
+}
+
+// ---- costs and slots -------------------------------------------------------------------
+
+double Agent::cost_from(int t, const Pose2& from) const {
+  const auto& tk = task(t);
+  const auto ct = setup_.cost_functions.find(tk.type);
+  const auto tt = setup_.task_types.find(tk.type);
+  if (ct == setup_.cost_functions.end() || !ct->second) return kInf;
+  const CostQuery q{tk, setup_.spec, from, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
+  const double c = ct->second->cost(q);
+  return std::isnan(c) ? kInf : c;
+}
+
+Pose2 Agent::final_pose(const Commitment& c) const {
+  const auto& tk = task(c.task);
+  const auto tt = setup_.task_types.find(tk.type);
+  if (tt != setup_.task_types.end() && tt->second)
+    if (const auto at = tt->second->final_location(tk, view_)) return Pose2{*at, state_.pose.heading};
+  const auto& t = setup_.task_types.find(tk.type);
+  if (t != setup_.task_types.end() && t->second)
+    if (const auto at = t->second->start_location(tk, view_)) return Pose2{*at, state_.pose.heading};
+  return state_.pose;
+}
+
+double Agent::remaining(const Commitment& c) const {
+  const auto& tk = task(c.task);
+  const auto tt = setup_.task_types.find(tk.type);
+  const double duration = tt != setup_.task_types.end() && tt->second ? tt->second->estimated_duration(tk, view_) : 0;
+  if (c.started) return std::max(0.0, c.started_at + duration - now_);
+  return cost_from(c.task, state_.pose);
+}
+
+double Agent::my_cost(int t) const {
+  if (!cur_) return cost_from(t, state_.pose);
+  return remaining(*cur_) + cost_from(t, final_pose(*cur_));
+}
+
+std::vector<Slot> Agent::slots(int t) const {
+  auto s = task(t).slots;
+  const int extra = beliefs_.task(t).reqno - task(t).reqno();
+  if (extra > 0 && !s.empty()) {
+    // Extra robots go to the most general slot: whoever can fill it can fill the new places.
+    auto general = std::min_element(s.begin(), s.end(), [](const Slot& a, const Slot& b) {
+      return a.capabilities.size() < b.capabilities.size();
+    });
+    general->count += extra;
+  }
+  return s;
+}
+
+bool Agent::fits(const std::vector<std::string>& caps, const std::vector<std::string>& slot_caps, int t) const {
+  auto has = [&](const std::vector<std::string>& need) {
+    return std::includes(caps.begin(), caps.end(), need.begin(), need.end());
+  };
+  if (!has(slot_caps)) return false;
+  const auto tt = setup_.task_types.find(task(t).type);
+  if (tt == setup_.task_types.end() || !tt->second) return false;
+  auto req = tt->second->required_capabilities();
+  std::sort(req.begin(), req.end());
+  return has(req);
+}
+
+bool Agent::suitable(const std::string& robot, int t) const {
+  const int r = beliefs_.robot_index(robot);
+  if (r < 0) return false;
+  const auto& caps = beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities;
+  for (const auto& s : task(t).slots)
+    if (fits(caps, s.capabilities, t)) return true;
+  return false;
+}
+
+std::optional<std::vector<std::string>> Agent::fill(int t, const std::vector<std::string>& keep,
+                                                    const std::vector<std::string>& ranked) const {
+  auto left = slots(t);
+  // Specific slots first, so that a versatile robot does not take a general place a less
+  // capable one could have filled (greedy; exact matching is not worth it for a few slots).
+  std::stable_sort(left.begin(), left.end(), [](const Slot& a, const Slot& b) {
+    return a.capabilities.size() > b.capabilities.size();
+  });
+  auto place = [&](const std::string& robot) {
+    const int r = beliefs_.robot_index(robot);
+    if (r < 0) return false;
+    const auto& caps = beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities;
+    for (auto& s : left)
+      if (s.count > 0 && fits(caps, s.capabilities, t)) {
+        --s.count;
+        return true;
+      }
+    return false;
+  };
+  std::vector<std::string> chosen;
+  for (const auto& k : keep) place(k);  // kept members hold their places (even an extra one)
+  for (const auto& c : ranked) {
+    if (std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) break;
+    if (place(c)) chosen.push_back(c);
+  }
+  if (!std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) return std::nullopt;
+  return chosen;
+}
+
+std::string Agent::leader_of(const std::string& auctioneer, const std::vector<std::string>& members) {
+  if (std::find(members.begin(), members.end(), auctioneer) != members.end()) return auctioneer;
+  return members.empty() ? std::string() : *std::min_element(members.begin(), members.end());
+}
+
+Agent::Commitment* Agent::commitment(int t) {
+  if (cur_ && cur_->task == t) return &*cur_;
+  if (next_ && next_->task == t) return &*next_;
+  return nullptr;
+}
+
+// ---- selection --------------------------------------------------------------------------
+
+void Agent::decide(Outbox& out) {
+  if (!setup_.policy || !dirty_) return;
+  if (!auctions_.empty() || next_) return;                            // busy negotiating
+  if (cur_ && (cur_->members.size() > 1 || cur_->leader != id())) return;  // coalitions never switch
+  dirty_ = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto d = setup_.policy->decide(beliefs_.snapshot());
+  out.decision_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  using K = selection::DecisionKind;
+  if (d.task < 0 || (d.kind != K::auction && d.kind != K::begin_directly)) return;
+  if (beliefs_.task(d.task).state() != TaskState::open) return;
+  if (const auto it = retry_after_.find(d.task); it != retry_after_.end() && now_ < it->second) {
+    dirty_ = true;  // look again once the back-off has passed
+    return;
+  }
+  if (cur_) {
+    // Task switching: a solo robot yields its task when the new one is cheaper by the margin.
+    const double keep = remaining(*cur_), other = cost_from(d.task, state_.pose);
+    if (!(other < (1.0 - setup_.config.switch_margin) * keep)) return;
+    const auto& old = task(cur_->task).id;
+    emit({.type = "yielded", .task = old, .robots = {id()}, .for_task = task(d.task).id}, out);
+    if (cur_->started) emit({.type = "task_stopped", .task = old, .robots = {id()}, .reason = "yielded"}, out);
+    send("", protocol::Yield{old, task(d.task).id}, out);
+    send("", protocol::Stop{old, {id()}, "yielded"}, out);
+    beliefs_.mark_open(cur_->task);
+    cur_.reset();
+    beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+  }
+  open_auction(d.task, {}, out);
+}
+
+}  // namespace demir::agent

@@ -1,0 +1,100 @@
+#include <demir/agent/beliefs.hpp>
+
+#include <algorithm>
+
+namespace demir::agent {
+
+Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& self,
+                 const selection::CostOracle& costs) {
+  snap_.mission = &mission;
+  snap_.costs = &costs;
+  snap_.tasks.resize(mission.size());
+  for (std::size_t i = 0; i < mission.size(); ++i) snap_.tasks[i].reqno = mission.tasks()[i].reqno();
+  for (const auto& r : team.robots) {
+    selection::RobotBelief b;
+    b.id = r.id;
+    b.capabilities = r.capabilities;
+    robot_index_[r.id] = static_cast<int>(snap_.robots.size());
+    snap_.robots.push_back(std::move(b));
+    RobotNews n;
+    if (r.start) n.position = r.start->position, n.known_position = true;
+    news_.push_back(n);
+  }
+  snap_.self = robot_index(self);
+  if (const auto* spec = team.find(self)) snap_.curcs = spec->capacity;
+}
+
+int Beliefs::robot_index(const std::string& id) const {
+  const auto it = robot_index_.find(id);
+  return it == robot_index_.end() ? -1 : it->second;
+}
+
+bool Beliefs::predecessors_achieved(int task) const {
+  for (int p : mission().predecessors()[static_cast<std::size_t>(task)])
+    if (!achieved(p)) return false;
+  return true;
+}
+
+bool Beliefs::mark_achieved(int t) {
+  auto& b = task(t);
+  if (b.state() == TaskState::achieved) return false;
+  for (int r : b.coalition)
+    if (snap_.robots[static_cast<std::size_t>(r)].task == t) snap_.robots[static_cast<std::size_t>(r)].task = -1;
+  b.precinfo.state = TaskState::achieved;
+  b.coalition.clear();
+  return true;
+}
+
+void Beliefs::mark_in_execution(int t, const std::vector<std::string>& members, double cost, double eta) {
+  auto& b = task(t);
+  if (b.state() == TaskState::achieved) return;
+  b.precinfo.state = TaskState::in_execution;
+  b.precinfo.execution_cost = cost;
+  b.precinfo.estimated_achievement_time = eta;
+  b.coalition.clear();
+  for (const auto& m : members) {
+    const int r = robot_index(m);
+    if (r < 0 || !alive(r)) continue;
+    b.coalition.push_back(r);
+    snap_.robots[static_cast<std::size_t>(r)].task = t;
+  }
+  std::sort(b.coalition.begin(), b.coalition.end());
+  if (b.coalition.empty()) mark_open(t);
+}
+
+void Beliefs::mark_open(int t) {
+  auto& b = task(t);
+  if (b.state() == TaskState::achieved) return;
+  for (int r : b.coalition)
+    if (snap_.robots[static_cast<std::size_t>(r)].task == t) snap_.robots[static_cast<std::size_t>(r)].task = -1;
+  b.precinfo = PrecInfo{};
+  b.coalition.clear();
+}
+
+std::vector<int> Beliefs::mark_failed(int robot) {
+  snap_.robots[static_cast<std::size_t>(robot)].alive = false;
+  snap_.robots[static_cast<std::size_t>(robot)].task = -1;
+  std::vector<int> lost;
+  for (std::size_t t = 0; t < snap_.tasks.size(); ++t) {
+    auto& c = snap_.tasks[t].coalition;
+    const auto it = std::find(c.begin(), c.end(), robot);
+    if (it == c.end()) continue;
+    c.erase(it);
+    lost.push_back(static_cast<int>(t));
+    if (c.empty()) mark_open(static_cast<int>(t));
+  }
+  return lost;
+}
+
+bool Beliefs::first_time(const std::string& sender, std::uint64_t seq) {
+  auto& s = seen_[sender];
+  if (seq <= s.floor || s.above.count(seq)) return false;
+  s.above.insert(seq);
+  while (!s.above.empty() && *s.above.begin() == s.floor + 1) {
+    s.above.erase(s.above.begin());
+    ++s.floor;
+  }
+  return true;
+}
+
+}  // namespace demir::agent

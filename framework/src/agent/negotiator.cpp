@@ -1,0 +1,426 @@
+// Contract-Net negotiation (Sec. IV-C): announce, bid, award, accept/decline, coalition start,
+// and the conflict rules of Sec. IV-D. docs/allocation.md explains each rule.
+#include <demir/agent/agent.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace demir::agent {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+// Same-task conflicts: an auction that re-recruits for a coalition that exists beats a fresh
+// one; then the lower cost; then the lower auctioneer id.
+bool better(bool a_has_members, double a_cost, const std::string& a_id, bool b_has_members, double b_cost,
+            const std::string& b_id) {
+  if (a_has_members != b_has_members) return a_has_members;
+  if (a_cost != b_cost) return a_cost < b_cost;
+  return a_id < b_id;
+}
+}  // namespace
+
+void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
+  OwnAuction a;
+  a.id = seq_ + 1;  // the announce's own sequence number: unique per auctioneer
+  a.task = t;
+  a.reqno = beliefs_.task(t).reqno;
+  a.own_cost = keep.empty() ? my_cost(t) : cost_from(t, state_.pose);
+  a.deadline = setup_.config.auction_deadline > 0 ? now_ + setup_.config.auction_deadline : 0.0;
+  a.keep = std::move(keep);
+  emit({.type = "auction_opened", .task = task(t).id, .robots = {id()}, .cost = a.own_cost, .reqno = a.reqno}, out);
+  send("", protocol::Announce{task(t).id, a.id, a.reqno, a.own_cost, a.keep, a.deadline}, out);
+  auctions_[a.id] = std::move(a);
+}
+
+void Agent::cancel_auction(std::uint64_t aid, const std::string& reason, Outbox& out) {
+  const auto it = auctions_.find(aid);
+  if (it == auctions_.end()) return;
+  const auto a = std::move(it->second);
+  auctions_.erase(it);
+  emit({.type = "auction_cancelled", .task = task(a.task).id, .robots = {id()}, .reason = reason}, out);
+  send("", protocol::Cancel{task(a.task).id, aid, reason}, out);
+  retry_after_[a.task] = now_ + setup_.config.heartbeat_period;
+  // Robots already accepted for this auction drop it on the Cancel; so does self.
+  if (cur_ && cur_->auction == aid && cur_->auctioneer == id() && a.keep.empty()) {
+    cur_.reset();
+    beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+  }
+  if (a.awarding && a.keep.empty()) beliefs_.mark_open(a.task);
+  dirty_ = true;
+}
+
+void Agent::close_auction(std::uint64_t aid, Outbox& out) {
+  auto& a = auctions_.at(aid);
+  if (beliefs_.achieved(a.task)) {
+    auctions_.erase(aid);
+    return;
+  }
+  // Ranked candidates: alive bidders and self (when not already a kept member), by cost then id.
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [bidder, b] : a.bids) {
+    const int r = beliefs_.robot_index(bidder);
+    if (r >= 0 && beliefs_.alive(r) && !contains(a.keep, bidder) && std::isfinite(b.cost))
+      ranked.emplace_back(b.cost, bidder);
+  }
+  if (!contains(a.keep, id()) && !cur_ && std::isfinite(a.own_cost) && suitable(id(), a.task))
+    ranked.emplace_back(a.own_cost, id());
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> order;
+  for (const auto& [c, r] : ranked) order.push_back(r);
+  const auto chosen = fill(a.task, a.keep, order);
+  if (!chosen) {
+    cancel_auction(aid, "could not fill slots", out);
+    return;
+  }
+  a.awarding = true;
+  a.members = a.keep;
+  a.members.insert(a.members.end(), chosen->begin(), chosen->end());
+  std::sort(a.members.begin(), a.members.end());
+  a.accepted.insert(a.keep.begin(), a.keep.end());
+  if (contains(*chosen, id())) {
+    a.accepted.insert(id());
+    commit(a.task, id(), aid, a.members, a.own_cost, false);
+  }
+  award(a, out);
+}
+
+void Agent::award(OwnAuction& a, Outbox& out) {
+  double cost = a.own_cost;
+  for (const auto& m : a.members)
+    if (const auto b = a.bids.find(m); b != a.bids.end()) cost = std::max(cost, b->second.cost);
+  send("", protocol::Award{task(a.task).id, a.id, a.members, cost, a.reqno}, out);
+  beliefs_.mark_in_execution(a.task, a.members, cost, now_ + cost);
+  if (std::all_of(a.members.begin(), a.members.end(), [&](const std::string& m) { return a.accepted.count(m); }))
+    formed(a.id, out);
+}
+
+void Agent::formed(std::uint64_t aid, Outbox& out) {
+  auto a = std::move(auctions_.at(aid));
+  auctions_.erase(aid);
+  emit({.type = "awarded", .task = task(a.task).id, .robots = a.members, .auctioneer = id()}, out);
+  if (auto* c = commitment(a.task)) {
+    c->members = a.members;
+    if (c->exec) c->exec->set_coalition(a.members);
+  }
+  maybe_start(out);
+}
+
+void Agent::on_announce(const std::string& from, const protocol::Announce& a, Outbox& out) {
+  const int t = beliefs_.task_index(a.task);
+  if (t < 0 || beliefs_.achieved(t)) return;
+  auto& h = heard_[{from, a.auction}];
+  h.announce = a;
+  h.auctioneer = from;
+  // Our own coalition's leader regathers (lost member, reqno up): wait for the newcomers.
+  if (auto* c = commitment(t); c && c->leader == from && contains(a.members, id())) {
+    c->started = false, c->in_place = false, c->ready_sent = false, c->ready.clear();
+    c->members = a.members;
+    if (c->exec) c->exec->set_in_place(false), c->exec->set_coalition(a.members);
+    return;
+  }
+  // Same-task conflict: only the better auction goes on.
+  for (auto it = auctions_.begin(); it != auctions_.end(); ++it) {
+    auto& mine = it->second;
+    if (mine.task != t || mine.awarding) continue;
+    if (better(!a.members.empty(), a.cost, from, !mine.keep.empty(), mine.own_cost, id())) {
+      cancel_auction(it->first, "same-task conflict: " + from + " bids lower", out);
+      break;
+    }
+    return;  // ours is better: the other auctioneer cancels when it hears ours
+  }
+  maybe_bid(from, h, out);
+}
+
+void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out) {
+  const int t = beliefs_.task_index(h.announce.task);
+  if (h.bid || t < 0 || beliefs_.achieved(t) || contains(h.announce.members, id())) return;
+  if (!suitable(id(), t) || !beliefs_.predecessors_achieved(t)) return;
+  if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
+  if (cur_ && cur_->task == t) return;
+  if (cur_ && cur_->members.size() > 1) return;  // leaving a coalition would stall it
+  const double c = my_cost(t);
+  if (!std::isfinite(c)) return;
+  h.bid = true;
+  emit({.type = "bid", .task = h.announce.task, .robots = {id()}, .cost = c, .auctioneer = auctioneer}, out);
+  send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value()}, out);
+}
+
+void Agent::on_bid(const std::string& from, const protocol::Bid& b) {
+  if (b.auctioneer != id()) return;
+  const auto it = auctions_.find(b.auction);
+  // A late bid (auction closed, awarded or cancelled) is ignored: the auction went on without it.
+  if (it == auctions_.end() || it->second.awarding || task(it->second.task).id != b.task) return;
+  it->second.bids[from] = b;
+}
+
+void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& out) {
+  const int t = beliefs_.task_index(a.task);
+  if (t < 0 || beliefs_.achieved(t)) return;
+  beliefs_.mark_in_execution(t, a.members, a.cost, now_ + a.cost);
+  dirty_ = true;
+  if (!contains(a.members, id())) {
+    // Awarded elsewhere: our own fresh auction for the same task has lost.
+    for (auto& [aid, mine] : auctions_)
+      if (mine.task == t && mine.keep.empty() && !mine.awarding) {
+        cancel_auction(aid, "task awarded by " + from, out);
+        break;
+      }
+    return;
+  }
+  pending_awards_.emplace_back(from, a);
+}
+
+void Agent::resolve_awards(Outbox& out) {
+  if (pending_awards_.empty()) return;
+  auto pending = std::move(pending_awards_);
+  pending_awards_.clear();
+  auto reply = [&](const std::string& to, const protocol::Award& a, bool ok, const std::string& why) {
+    send(to, protocol::Reply{a.task, a.auction, to, ok, why}, out);
+  };
+  // Awards for what we already hold (a retransmission, or new members): accept again.
+  std::vector<std::pair<std::string, protocol::Award>> fresh;
+  for (auto& [from, a] : pending) {
+    const int t = beliefs_.task_index(a.task);
+    if (auto* c = commitment(t); c && (c->auctioneer == from || c->leader == from)) {
+      c->members = a.members;
+      if (c->exec) c->exec->set_coalition(a.members);
+      reply(from, a, true, "");
+    } else {
+      fresh.push_back({from, a});
+    }
+  }
+  if (fresh.empty()) return;
+  // Different-task conflict: several awards at once, only one can be taken — the tie-break rule
+  // (GPR by default) decides, the same way on every robot.
+  auto claim = [&](const std::pair<std::string, protocol::Award>& p) {
+    return AuctionClaim{p.second.task, p.second.reqno, p.second.cost, p.first};
+  };
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < fresh.size(); ++i)
+    if (setup_.tie_break ? setup_.tie_break->wins(claim(fresh[i]), claim(fresh[best]))
+                         : fresh[i].second.cost < fresh[best].second.cost)
+      best = i;
+  const bool can_take = !auctions_.empty() ? false : (!cur_ || (!next_ && cur_->members.size() <= 1));
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    const auto& [from, a] = fresh[i];
+    if (i == best && can_take) {
+      const int t = beliefs_.task_index(a.task);
+      commit(t, from, a.auction, a.members, a.cost, cur_.has_value());
+      reply(from, a, true, "");
+    } else {
+      reply(from, a, false, i == best ? "committed elsewhere" : "lost the tie-break to " + fresh[best].second.task);
+    }
+  }
+}
+
+void Agent::commit(int t, const std::string& auctioneer, std::uint64_t auction, std::vector<std::string> members,
+                   double cost, bool as_next) {
+  Commitment c;
+  c.task = t;
+  c.auctioneer = auctioneer;
+  c.auction = auction;
+  c.leader = leader_of(auctioneer, members);
+  c.members = std::move(members);
+  c.cost = cost;
+  const auto& tk = task(t);
+  const auto tt = setup_.task_types.find(tk.type);
+  if (tt != setup_.task_types.end() && tt->second) {
+    c.exec = std::make_unique<Executor>(*tt->second, tk, setup_.spec, view_, c.members);
+    c.exec->mutable_task().slots = slots(t);
+  }
+  if (as_next) {
+    next_ = std::move(c);
+    return;
+  }
+  cur_ = std::move(c);
+  beliefs_.set_commitment(beliefs_.snapshot().self, t);
+  dirty_ = true;
+}
+
+void Agent::on_reply(const std::string& from, const protocol::Reply& r, Outbox& out) {
+  if (r.auctioneer != id()) return;
+  const auto it = auctions_.find(r.auction);
+  if (it == auctions_.end() || !it->second.awarding) return;
+  auto& a = it->second;
+  if (!contains(a.members, from)) return;
+  if (r.accept) {
+    a.accepted.insert(from);
+    if (std::all_of(a.members.begin(), a.members.end(), [&](const std::string& m) { return a.accepted.count(m); }))
+      formed(a.id, out);
+    return;
+  }
+  // Declined: fill its place from the remaining bids, or give up.
+  a.declined.insert(from);
+  a.members.erase(std::find(a.members.begin(), a.members.end(), from));
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [bidder, b] : a.bids) {
+    const int ri = beliefs_.robot_index(bidder);
+    if (ri >= 0 && beliefs_.alive(ri) && !a.declined.count(bidder) && !contains(a.members, bidder) &&
+        std::isfinite(b.cost))
+      ranked.emplace_back(b.cost, bidder);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> order;
+  for (const auto& [c, b] : ranked) order.push_back(b);
+  const auto more = fill(a.task, a.members, order);
+  if (!more) {
+    cancel_auction(a.id, "could not fill slots (" + from + " declined: " + r.reason + ")", out);
+    return;
+  }
+  a.members.insert(a.members.end(), more->begin(), more->end());
+  std::sort(a.members.begin(), a.members.end());
+  if (auto* c = commitment(a.task)) c->members = a.members;
+  award(a, out);
+}
+
+void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
+  heard_.erase({from, c.auction});
+  const int t = beliefs_.task_index(c.task);
+  if (t < 0) return;
+  for (auto* slot : {&cur_, &next_}) {
+    auto& opt = *slot;
+    if (opt && opt->auctioneer == from && opt->auction == c.auction && !opt->started) {
+      if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+      opt.reset();
+    }
+  }
+  if (!cur_ && next_) cur_ = std::move(next_), next_.reset();
+  const auto& b = beliefs_.task(t);
+  const int r = beliefs_.robot_index(from);
+  if (b.state() == TaskState::in_execution && std::find(b.coalition.begin(), b.coalition.end(), r) != b.coalition.end() &&
+      !commitment(t))
+    beliefs_.mark_open(t);
+  dirty_ = true;
+}
+
+void Agent::maybe_start(Outbox& out) {
+  if (!cur_ || cur_->leader != id() || cur_->started) return;
+  auto& c = *cur_;
+  for (const auto& [aid, a] : auctions_)
+    if (a.task == c.task) return;  // still recruiting
+  if (static_cast<int>(c.members.size()) < beliefs_.task(c.task).reqno) return;
+  for (const auto& m : c.members)
+    if (!c.ready.count(m)) return;
+  c.started = true;
+  c.started_at = now_;
+  if (c.exec) c.exec->set_in_place(true), c.exec->set_coalition(c.members);
+  emit({.type = "task_started", .task = task(c.task).id, .robots = c.members}, out);
+  send("", protocol::Start{task(c.task).id, c.members}, out);
+  const auto& tk = task(c.task);
+  const auto tt = setup_.task_types.find(tk.type);
+  const double d = tt != setup_.task_types.end() && tt->second ? tt->second->estimated_duration(tk, view_) : 0.0;
+  beliefs_.mark_in_execution(c.task, c.members, c.cost, now_ + d);
+}
+
+void Agent::on_ready(const std::string& from, const protocol::Ready& r, Outbox& out) {
+  const int t = beliefs_.task_index(r.task);
+  if (!cur_ || cur_->task != t || cur_->leader != id() || !contains(cur_->members, from)) return;
+  cur_->ready.insert(from);
+  maybe_start(out);
+}
+
+void Agent::on_start(const std::string& from, const protocol::Start& s) {
+  const int t = beliefs_.task_index(s.task);
+  if (t < 0) return;
+  beliefs_.mark_in_execution(t, s.members, beliefs_.task(t).precinfo.execution_cost,
+                             beliefs_.task(t).precinfo.estimated_achievement_time);
+  if (!cur_ || cur_->task != t || cur_->leader != from) return;
+  cur_->started = true;
+  cur_->started_at = now_;
+  cur_->members = s.members;
+  if (cur_->exec) cur_->exec->set_in_place(true), cur_->exec->set_coalition(s.members);
+}
+
+void Agent::recruit(const std::string& reason, Outbox& out) {
+  if (!cur_ || cur_->leader != id()) return;
+  for (const auto& [aid, a] : auctions_)
+    if (a.task == cur_->task) return;  // already recruiting
+  auto& c = *cur_;
+  if (c.started) emit({.type = "task_stopped", .task = task(c.task).id, .robots = c.members, .reason = reason}, out);
+  c.started = false;
+  c.ready.clear();
+  if (c.in_place) c.ready.insert(id());
+  if (c.exec) c.exec->set_in_place(false);
+  open_auction(c.task, c.members, out);
+}
+
+void Agent::finish_current(Outbox& out) {
+  if (!cur_) return;
+  cur_.reset();
+  beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+  if (next_) {
+    cur_ = std::move(next_);
+    next_.reset();
+    beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
+  }
+  dirty_ = true;
+  (void)out;
+}
+
+void Agent::drop_task(int t) {
+  for (auto* slot : {&cur_, &next_})
+    if (*slot && (*slot)->task == t) {
+      if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+      slot->reset();
+    }
+  if (!cur_ && next_) {
+    cur_ = std::move(next_);
+    next_.reset();
+    beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
+  }
+  for (auto it = auctions_.begin(); it != auctions_.end();)
+    it = it->second.task == t ? auctions_.erase(it) : std::next(it);
+  dirty_ = true;
+}
+
+void Agent::on_achieved(const protocol::Achieved& a) {
+  const int t = beliefs_.task_index(a.task);
+  if (t < 0) return;
+  beliefs_.mark_achieved(t);
+  drop_task(t);
+}
+
+void Agent::on_stop(const std::string& from, const protocol::Stop& s) {
+  const int t = beliefs_.task_index(s.task);
+  if (t < 0) return;
+  if (auto* c = commitment(t); c && c->leader == from) {
+    drop_task(t);
+    beliefs_.mark_open(t);
+    return;
+  }
+  const auto& b = beliefs_.task(t);
+  const int r = beliefs_.robot_index(from);
+  if (std::find(b.coalition.begin(), b.coalition.end(), r) != b.coalition.end() && !commitment(t))
+    beliefs_.mark_open(t);
+  dirty_ = true;
+}
+
+void Agent::on_failed(const std::string& from, const protocol::Failed& f) {
+  on_stop(from, protocol::Stop{f.task, f.members, f.reason});
+}
+
+void Agent::on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out) {
+  (void)from;
+  const int t = beliefs_.task_index(r.task);
+  if (t < 0 || r.reqno <= beliefs_.task(t).reqno) return;
+  beliefs_.task(t).reqno = r.reqno;
+  dirty_ = true;
+  if (auto* c = commitment(t)) {
+    if (c->exec) c->exec->mutable_task().slots = slots(t);
+    if (c == &*cur_ && c->leader == id()) recruit("reqno increased", out);
+  }
+}
+
+void Agent::on_yield(const std::string& from, const protocol::Yield& y, Outbox& out) {
+  const int t = beliefs_.task_index(y.task);
+  if (t < 0) return;
+  if (auto* c = commitment(t); c && contains(c->members, from)) lost_member(from, out);
+  dirty_ = true;
+}
+
+}  // namespace demir::agent

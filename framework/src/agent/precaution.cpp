@@ -1,0 +1,154 @@
+// Precaution routines (Sec. IV-C, after DEMiR-CF): heartbeats carrying beliefs, failure
+// presumption after silence, coalition repair, duplicate-execution resolution, retransmission.
+#include <demir/agent/agent.hpp>
+
+#include <algorithm>
+
+namespace demir::agent {
+
+namespace {
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+}  // namespace
+
+void Agent::heartbeat(Outbox& out) {
+  next_heartbeat_ = now_ + setup_.config.heartbeat_period;
+  protocol::Status s;
+  s.x = state_.pose.position.x(), s.y = state_.pose.position.y(), s.heading = state_.pose.heading;
+  if (cur_) {
+    s.task = task(cur_->task).id;
+    s.executing = cur_->started;
+    const auto& b = beliefs_.task(cur_->task);
+    s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
+                       cur_->cost, b.reqno, cur_->members});
+  }
+  for (std::size_t t = 0; t < setup_.mission->size(); ++t)
+    if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
+  send("", std::move(s), out);
+
+  // Retransmissions: awards not yet answered, and Ready not yet followed by Start. Receivers
+  // treat repeats idempotently, so a lost message costs one heartbeat period.
+  for (auto& [aid, a] : auctions_) {
+    if (!a.awarding) continue;
+    double cost = a.own_cost;
+    for (const auto& m : a.members)
+      if (const auto b = a.bids.find(m); b != a.bids.end()) cost = std::max(cost, b->second.cost);
+    send("", protocol::Award{task(a.task).id, aid, a.members, cost, a.reqno}, out);
+  }
+  if (cur_ && !cur_->started && cur_->in_place && cur_->leader != id())
+    send(cur_->leader, protocol::Ready{task(cur_->task).id, cur_->leader}, out);
+  // A coalition short of members (a failed re-recruit) tries again.
+  if (cur_ && cur_->leader == id() && static_cast<int>(cur_->members.size()) < beliefs_.task(cur_->task).reqno) {
+    const auto r = retry_after_.find(cur_->task);
+    if (r == retry_after_.end() || now_ >= r->second) recruit("understaffed", out);
+  }
+}
+
+void Agent::check_timeouts(Outbox& out) {
+  const auto& robots = beliefs_.snapshot().robots;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const int r = static_cast<int>(i);
+    if (r == beliefs_.snapshot().self || !robots[i].alive) continue;
+    auto& n = beliefs_.news(r);
+    if (now_ - n.last_heard <= setup_.config.failure_timeout) continue;
+    n.presumed_failed = true;
+    const std::string who = robots[i].id;
+    emit({.type = "robot_presumed_failed", .robots = {who}, .by = id()}, out);
+    beliefs_.mark_failed(r);
+    dirty_ = true;
+    for (auto it = heard_.begin(); it != heard_.end();)
+      it = it->second.auctioneer == who ? heard_.erase(it) : std::next(it);
+    // Its bids are void; an award it never answered counts as declined.
+    std::vector<std::uint64_t> unanswered;
+    for (auto& [aid, a] : auctions_) {
+      a.bids.erase(who);
+      if (a.awarding && contains(a.members, who) && !a.accepted.count(who)) unanswered.push_back(aid);
+    }
+    for (auto aid : unanswered)
+      on_reply(who, protocol::Reply{task(auctions_.at(aid).task).id, aid, id(), false, "presumed failed"}, out);
+    lost_member(who, out);
+  }
+}
+
+void Agent::lost_member(const std::string& robot, Outbox& out) {
+  for (auto* slot : {&cur_, &next_}) {
+    auto& opt = *slot;
+    if (!opt || !contains(opt->members, robot)) continue;
+    auto& c = *opt;
+    const bool was_started = c.started;
+    const auto before = c.members;
+    c.members.erase(std::find(c.members.begin(), c.members.end(), robot));
+    c.ready.erase(robot);
+    if (c.leader == robot || c.auctioneer == robot) {
+      // The lowest remaining id takes over, so every member picks the same new leader.
+      c.leader = *std::min_element(c.members.begin(), c.members.end());
+      c.auctioneer = c.leader;
+    }
+    if (c.exec) c.exec->set_coalition(c.members);
+    if (c.leader != id()) continue;
+    if (slot == &next_) continue;  // repaired when it becomes current
+    if (was_started) {
+      emit({.type = "task_stopped", .task = task(c.task).id, .robots = before, .reason = "member lost: " + robot}, out);
+      c.started = false;
+    }
+    if (static_cast<int>(c.members.size()) >= beliefs_.task(c.task).reqno) {
+      // Enough left (it had an extra member): carry on with who remains.
+      beliefs_.mark_in_execution(c.task, c.members, c.cost, beliefs_.task(c.task).precinfo.estimated_achievement_time);
+      for (const auto& m : c.members)
+        if (m != id()) c.ready.erase(m);
+      if (c.exec) c.exec->set_in_place(false);
+      open_auction(c.task, c.members, out);  // a regather with nobody new needed closes at once
+      continue;
+    }
+    recruit("member lost: " + robot, out);
+  }
+}
+
+void Agent::on_status(const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
+  const int r = beliefs_.robot_index(from);
+  auto& n = beliefs_.news(r);
+  for (const auto& a : s.achieved)
+    if (const int t = beliefs_.task_index(a); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
+  if (sent < n.status_time) return;  // reordered: an older status than one already applied
+  n.status_time = sent;
+  n.position = {s.x, s.y};
+  n.known_position = true;
+  n.executing = s.executing;
+  const int t = s.task.empty() ? -1 : beliefs_.task_index(s.task);
+  auto& rb = beliefs_.snapshot().robots[static_cast<std::size_t>(r)];
+  if (rb.task != t) rb.task = t, dirty_ = true;
+  if (t < 0 || beliefs_.achieved(t)) return;
+  const protocol::TaskInfo* info = nullptr;
+  for (const auto& ti : s.tasks)
+    if (ti.id == s.task) info = &ti;
+  if (!info) return;
+  if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;
+  // Two coalitions executing the same task: the cheaper goes on (equal: the lower lowest id).
+  if (cur_ && cur_->task == t && !contains(cur_->members, from) && s.executing && cur_->started &&
+      cur_->leader == id()) {
+    const auto theirs = *std::min_element(info->members.begin(), info->members.end());
+    const auto mine = *std::min_element(cur_->members.begin(), cur_->members.end());
+    const bool we_lose = info->cost < cur_->cost || (info->cost == cur_->cost && theirs < mine);
+    if (we_lose) {
+      const auto members = cur_->members;
+      emit({.type = "task_stopped", .task = s.task, .robots = members, .reason = "duplicate execution: " + from}, out);
+      send("", protocol::Stop{s.task, members, "duplicate execution"}, out);
+      drop_task(t);
+      beliefs_.mark_in_execution(t, info->members, info->cost, info->eta);
+    }
+    return;
+  }
+  // Our fresh auction for a task someone already executes: withdraw it.
+  for (auto& [aid, a] : auctions_)
+    if (a.task == t && a.keep.empty() && !a.awarding && s.executing) {
+      cancel_auction(aid, "already in execution by " + from, out);
+      break;
+    }
+  if (beliefs_.task(t).state() == TaskState::open && !commitment(t)) {
+    beliefs_.mark_in_execution(t, info->members, info->cost, info->eta);
+    dirty_ = true;
+  }
+}
+
+}  // namespace demir::agent

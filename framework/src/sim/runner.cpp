@@ -1,0 +1,320 @@
+#include <demir/sim/runner.hpp>
+
+#include <demir/agent/agent.hpp>
+#include <demir/protocol/codec.hpp>
+#include <demir/selection/selection_policy.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <unistd.h>
+
+namespace demir::sim {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+class Environment final : public TransportEnvironment {
+ public:
+  Environment(const WorldModel& world, const std::set<std::string>& dead) : world_(world), dead_(dead) {}
+  [[nodiscard]] std::optional<Vec2> position(const std::string& robot) const override {
+    if (dead_.count(robot)) return std::nullopt;
+    return world_.robot(robot).pose.position;
+  }
+  [[nodiscard]] double now() const override { return world_.time(); }
+
+ private:
+  const WorldModel& world_;
+  const std::set<std::string>& dead_;
+};
+
+struct RobotStats {
+  double busy{0}, idle{0}, path{0};
+  int tasks{0};
+  Vec2 last{Vec2::Zero()};
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) ;
+  return v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)];
+}
+
+// Can the robots still alive ever do this task (its slots, with the reqno it now has)?
+bool staffable(const Task& t, int reqno, const TaskType& type, const Team& team, const std::set<std::string>& dead) {
+  auto req = type.required_capabilities();
+  std::sort(req.begin(), req.end());
+  auto slots = t.slots;
+  if (reqno > t.reqno() && !slots.empty()) slots.front().count += reqno - t.reqno();
+  std::stable_sort(slots.begin(), slots.end(),
+                   [](const Slot& a, const Slot& b) { return a.capabilities.size() > b.capabilities.size(); });
+  std::set<std::string> used;
+  for (auto& s : slots)
+    for (const auto& r : team.robots) {
+      if (s.count <= 0) break;
+      if (dead.count(r.id) || used.count(r.id) || !r.has_all(s.capabilities) || !r.has_all(req)) continue;
+      used.insert(r.id);
+      --s.count;
+    }
+  return std::all_of(slots.begin(), slots.end(), [](const Slot& s) { return s.count <= 0; });
+}
+
+}  // namespace
+
+std::string to_json_line(const agent::Event& e) {
+  Json j;
+  j["t"] = e.t;
+  j["type"] = e.type;
+  if (!e.task.empty()) j["task"] = e.task;
+  if (!e.robots.empty() || e.type != "mission_end") j["robots"] = e.robots;
+  if (e.cost) j["cost"] = std::isfinite(*e.cost) ? Json(*e.cost) : Json(nullptr);
+  if (e.reqno) j["reqno"] = *e.reqno;
+  if (e.previous) j["previous"] = *e.previous;
+  if (!e.auctioneer.empty()) j["auctioneer"] = e.auctioneer;
+  if (!e.for_task.empty()) j["for"] = e.for_task;
+  if (!e.by.empty()) j["by"] = e.by;
+  if (e.achieved) j["achieved"] = *e.achieved;
+  if (!e.reason.empty() || e.type == "mission_end") j["reason"] = e.reason;
+  return j.dump();
+}
+
+RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& loader) {
+  const Mission& mission = config.mission;
+  const Team& team = config.team;
+  std::vector<InputError> errors;
+
+  // Plugins: one instance of each task type and cost function, shared by every agent (they
+  // are stateless; each member's TaskExecution holds its own state).
+  std::map<std::string, std::shared_ptr<TaskType>> types;
+  std::map<std::string, std::shared_ptr<CostFunction>> costs;
+  for (const auto& t : mission.tasks()) {
+    if (types.count(t.type)) continue;
+    const auto p = config.task_type_params.find(t.type);
+    types[t.type] = loader.create<TaskType>(t.type, p == config.task_type_params.end() ? Params() : p->second);
+    const auto c = config.cost_functions.find(t.type);
+    costs[t.type] = c != config.cost_functions.end() ? loader.create<CostFunction>(c->second.id, c->second.params)
+                                                     : loader.create<CostFunction>(types[t.type]->default_cost_function(), Params());
+  }
+  for (const auto& t : mission.tasks()) {
+    try {
+      types.at(t.type)->validate(t, mission.scenario);
+    } catch (const InputError& e) {
+      errors.push_back(e);
+    }
+  }
+  for (const auto& f : options.failures)
+    if (!team.find(f.robot)) errors.emplace_back("failure injection: no robot '" + f.robot + "' in the team");
+  if (!errors.empty()) throw InputErrors(std::move(errors));
+
+  auto world = loader.create<WorldModel>(config.world.id, config.world.params);
+  auto transport = options.transport ? options.transport
+                                     : loader.create<Transport>(config.transport.id, config.transport.params);
+  auto tie_break = loader.create<TieBreakRule>(config.tie_break.id, config.tie_break.params);
+  const bool spatial = world->features().spatial;
+  world->setup(mission.scenario, team, config.seed);
+
+  std::vector<std::string> ids;
+  std::vector<std::unique_ptr<agent::Agent>> agents;
+  for (const auto& r : team.robots) {
+    ids.push_back(r.id);
+    agent::AgentSetup s;
+    s.spec = r;
+    s.spec.start = world->robot(r.id).pose;  // where the world placed it
+    s.mission = &mission;
+    s.team = &team;
+    s.task_types = types;
+    s.cost_functions = costs;
+    s.tie_break = tie_break;
+    s.policy = selection::make_selection_policy(config.selection, config.selection_params);
+    s.config = config.agent;
+    s.spatial = spatial;
+    agents.push_back(std::make_unique<agent::Agent>(std::move(s)));
+  }
+  std::set<std::string> dead;
+  Environment env(*world, dead);
+  transport->open(ids, ids, env, config.seed);
+
+  RunResult result;
+  result.tasks_total = mission.size();
+  std::vector<double> decision_us;
+  std::set<std::string> achieved;
+  std::map<std::string, int> reqno;
+  for (const auto& t : mission.tasks()) reqno[t.id] = t.reqno();
+  std::map<std::string, RobotStats> stats;
+  for (const auto& id : ids) stats[id].last = world->robot(id).pose.position;
+
+  std::ofstream events_out, traj_out;
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    events_out.open(options.out_dir / "events.jsonl");
+    traj_out.open(options.out_dir / "trajectories.csv");
+    if (!events_out || !traj_out) throw InputError("cannot write to output folder '" + options.out_dir.string() + "'");
+    traj_out << "t,robot,x,y,heading\n";
+  }
+  auto log = [&](const agent::Event& e) {
+    if (e.type == "task_achieved" && !achieved.insert(e.task).second) return;  // final: once
+    if (e.type == "task_achieved") {
+      for (const auto& r : e.robots) ++stats[r].tasks;
+      result.completion_time = e.t;
+    }
+    if (e.type == "reqno_changed" && e.reqno) reqno[e.task] = std::max(reqno[e.task], *e.reqno);
+    if (events_out.is_open()) events_out << to_json_line(e) << '\n';
+    result.events.push_back(e);
+  };
+  auto flush = [&](const std::string& from, agent::Outbox& out) {
+    for (auto& e : out.events) log(e);
+    for (auto& m : out.messages) transport->send(Envelope{from, m.to, protocol::encode(m.message)});
+    decision_us.insert(decision_us.end(), out.decision_us.begin(), out.decision_us.end());
+    const bool sent = !out.messages.empty();
+    out = {};
+    return sent;
+  };
+
+  const double dt = config.time_step;
+  const bool tty = options.progress && isatty(STDERR_FILENO);
+  auto last_progress = std::chrono::steady_clock::now();
+  std::size_t failure_next = 0;
+  auto failures = options.failures;
+  std::stable_sort(failures.begin(), failures.end(), [](const Failure& a, const Failure& b) { return a.at < b.at; });
+  long step_index = 0;
+  const long traj_every = options.trajectory_period > 0 ? std::max(1L, std::lround(options.trajectory_period / dt)) : 1;
+
+  while (true) {
+    const double now = world->time();
+    while (failure_next < failures.size() && failures[failure_next].at <= now + 1e-9) {
+      const auto& f = failures[failure_next++];
+      if (!dead.insert(f.robot).second) continue;
+      world->disable(f.robot);
+      log({.t = now, .type = "robot_failed", .robots = {f.robot}});
+    }
+    agent::Outbox out;
+    std::vector<RobotCommand> commands(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (dead.count(ids[i])) continue;
+      commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
+      flush(ids[i], out);
+    }
+    // Message rounds until quiet, then let deadline-0 auctions close, until nothing more is said.
+    for (int round = 0; round < options.max_rounds; ++round) {
+      bool delivered = false;
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        auto envelopes = transport->receive(ids[i]);
+        if (dead.count(ids[i]) || envelopes.empty()) continue;
+        std::vector<protocol::Message> inbox;
+        for (const auto& e : envelopes) {
+          auto d = protocol::decode(e.payload);
+          if (d) inbox.push_back(std::move(*d.message));
+          else ++result.refused;
+        }
+        delivered = true;
+        agents[i]->receive(now, inbox, out);
+        flush(ids[i], out);
+      }
+      if (delivered) continue;
+      bool said = false;
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (dead.count(ids[i])) continue;
+        agents[i]->quiet(now, out);
+        said = flush(ids[i], out) || said;
+      }
+      if (!said) break;
+    }
+    for (std::size_t i = 0; i < agents.size(); ++i)
+      if (!dead.count(ids[i])) world->command(ids[i], commands[i]);
+
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const auto st = world->robot(ids[i]);
+      auto& s = stats[ids[i]];
+      s.path += distance(s.last, st.pose.position);
+      s.last = st.pose.position;
+      if (traj_out.is_open() && step_index % traj_every == 0) {
+        char row[160];
+        std::snprintf(row, sizeof row, "%.6f,%s,%.6f,%.6f,%.6f\n", now, ids[i].c_str(), st.pose.position.x(),
+                      st.pose.position.y(), st.pose.heading);
+        traj_out << row;
+      }
+    }
+
+    std::string stop;
+    if (achieved.size() == mission.size()) {
+      result.achieved = true;
+      stop = "achieved";
+    } else {
+      for (const auto& t : mission.tasks())
+        if (!achieved.count(t.id) && !staffable(t, reqno[t.id], *types.at(t.type), team, dead)) {
+          stop = "unachievable: no robots left for " + t.id;
+          break;
+        }
+      if (stop.empty() && now + dt > config.time_limit + 1e-9) stop = "time limit";
+    }
+    if (tty && (!stop.empty() || std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(250))) {
+      last_progress = std::chrono::steady_clock::now();
+      std::fprintf(stderr, "\r  t = %9.2f s   tasks %zu/%zu   messages %llu ", now, achieved.size(), mission.size(),
+                   static_cast<unsigned long long>(transport->stats().sent));
+      if (!stop.empty()) std::fprintf(stderr, "\n");
+    }
+    if (!stop.empty()) {
+      result.reason = stop;
+      result.end_time = now;
+      log({.t = now, .type = "mission_end", .reason = stop, .achieved = result.achieved});
+      break;
+    }
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (dead.count(ids[i])) continue;
+      (agents[i]->busy() ? stats[ids[i]].busy : stats[ids[i]].idle) += dt;
+    }
+    world->step(dt);
+    ++step_index;
+  }
+  if (!result.achieved) result.completion_time = result.end_time;
+  result.tasks_achieved = achieved.size();
+  result.transport = transport->stats();
+  transport->close();
+
+  if (!options.out_dir.empty()) {
+    Json s;
+    s["achieved"] = result.achieved;
+    s["reason"] = result.reason;
+    s["tasks_total"] = result.tasks_total;
+    s["tasks_achieved"] = result.tasks_achieved;
+    s["completion_time_s"] = result.completion_time;
+    double total_path = 0;
+    for (const auto& [id, st] : stats) total_path += st.path;
+    s["total_path_length_m"] = total_path;
+    s["messages_sent"] = result.transport.sent;
+    s["bytes_sent"] = result.transport.bytes_sent;
+    s["messages_delivered"] = result.transport.delivered;
+    s["messages_dropped"] = result.transport.dropped;
+    s["messages_refused"] = result.refused;
+    s["seed"] = config.seed;
+    Json robots = Json::object();
+    for (const auto& id : ids) {
+      const auto& st = stats[id];
+      robots[id] = {{"busy_s", st.busy}, {"idle_s", st.idle}, {"path_length_m", st.path}, {"tasks", st.tasks},
+                    {"failed", dead.count(id) > 0}};
+    }
+    s["robots"] = robots;
+    if (!options.deterministic_summary) {
+      double sum = 0, mx = 0;
+      for (double d : decision_us) sum += d, mx = std::max(mx, d);
+      s["decision_time_us"] = {{"count", decision_us.size()},
+                               {"mean", decision_us.empty() ? 0.0 : sum / static_cast<double>(decision_us.size())},
+                               {"p50", percentile(decision_us, 0.5)},
+                               {"p99", percentile(decision_us, 0.99)},
+                               {"max", mx}};
+    }
+    std::ofstream f(options.out_dir / "summary.json");
+    f << s.dump(2) << '\n';
+  }
+  return result;
+}
+
+}  // namespace demir::sim

@@ -42,7 +42,7 @@ struct PaperExample : ::testing::Test {
   }
   void set_reqcs(std::vector<double> r) {
     for (std::size_t i = 0; i < r.size(); ++i) m.tasks()[i].reqcs = r[i];
-    m.index();  // a fresh index makes the selector re-read the mission
+    m.index();  // before any selector is built: a selector keeps the mission it first saw
   }
 };
 
@@ -66,7 +66,7 @@ TEST_F(PaperExample, Robot0) {
   const Decision d = sel.decide(s);
   EXPECT_EQ(d.kind, DecisionKind::auction);
   EXPECT_EQ(d.task, A);
-  EXPECT_EQ(d.rough_schedule, (V{A, C, F}));
+  EXPECT_EQ(d.rough_schedule, (V{A}));  // the active head of S_R
   EXPECT_EQ(d.eligible, 3u);
   EXPECT_EQ(d.active, 1u);
   EXPECT_TRUE(d.achievable);
@@ -165,7 +165,8 @@ TEST_F(PaperExample, IdleWaitingForCriticalTaskThenTakesItWhenActive) {
   d = sel.decide(s);
   EXPECT_EQ(d.kind, DecisionKind::auction);
   EXPECT_EQ(d.task, C);
-  EXPECT_EQ(d.rough_schedule, (V{C, F}));
+  EXPECT_EQ(d.rough_schedule, (V{C}));
+  EXPECT_EQ(sel.rough_schedule(s), (V{C, F}));
 }
 
 TEST_F(PaperExample, BeginsDirectlyWhenNobodyElseIsSuitable) {

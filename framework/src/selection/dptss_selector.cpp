@@ -79,6 +79,7 @@ struct DptssSelector::State {
   std::vector<Keyed> crit;          // (-P_ct, index): L_C, most critical first
   std::vector<int> joinable;        // ascending
   std::size_t n_eligible{0};
+  bool ready{false};
 
   double cost_of(const BeliefSnapshot& s, int i) const {
     const double c = s.costs->cost(i);
@@ -177,38 +178,47 @@ DptssSelector& DptssSelector::operator=(DptssSelector&&) noexcept = default;
 
 void DptssSelector::rebuild(const BeliefSnapshot& s) {
   s.validate();
-  auto st = std::make_unique<State>();
-  st->g = state_ && state_->g->describes(*s.mission) ? state_->g : MissionGraph::build(*s.mission);
-  const MissionGraph& g = *st->g;
-  st->classes.set_team(g, s);
-  st->current = s.current_task();
-  st->cls.assign(g.n, 0);
-  st->unmet.assign(g.n, 0);
-  st->flags.assign(g.n, 0);
-  st->cost_key.assign(g.n, 0.0);
-  st->pct_key.assign(g.n, 0.0);
+  // The mission's static graph and the team's classes are kept between rebuilds (a mission is
+  // not edited while a selector uses it); everything that depends on the beliefs is redone.
+  if (!state_ || !state_->g->describes(*s.mission)) {
+    auto fresh = std::make_unique<State>();
+    fresh->g = MissionGraph::build(*s.mission);
+    state_ = std::move(fresh);
+  }
+  State& st = *state_;
+  st.ready = false;  // until the end: a throwing cost oracle leaves no half-built state in use
+  const MissionGraph& g = *st.g;
+  st.classes.set_team(g, s);
+  st.current = s.current_task();
+  st.cls.assign(g.n, 0);
+  st.unmet.assign(g.n, 0);
+  st.flags.assign(g.n, 0);
+  st.cost_key.assign(g.n, 0.0);
+  st.pct_key.assign(g.n, 0.0);
+  st.actives.clear();
+  st.crit.clear();
+  st.joinable.clear();
+  st.n_eligible = 0;
   for (std::uint32_t i = 0; i < g.n; ++i) {
     std::int32_t u = 0;
     for (std::uint32_t e = g.pred_off[i]; e < g.pred_off[i + 1]; ++e)
       u += s.tasks[g.preds[e]].state() != TaskState::achieved;
-    st->unmet[i] = u;
-  }
-  for (std::uint32_t i = 0; i < g.n; ++i) {
+    st.unmet[i] = u;
     const int t = static_cast<int>(i);
-    const std::uint8_t f = st->compute_flags(s, t, options_.critical_threshold);
-    st->flags[i] = f;
-    if (f & kEligible) ++st->n_eligible;
-    if (f & kActive) st->actives.emplace_back(st->cost_key[i] = st->cost_of(s, t), t);
-    if (f & kCritical) st->crit.emplace_back(st->pct_key[i] = -st->classes.info(st->cls[i]).pct, t);
-    if (f & kJoinable) st->joinable.push_back(t);
+    const std::uint8_t f = st.compute_flags(s, t, options_.critical_threshold);
+    st.flags[i] = f;
+    if (f & kEligible) ++st.n_eligible;
+    if (f & kActive) st.actives.emplace_back(st.cost_key[i] = st.cost_of(s, t), t);
+    if (f & kCritical) st.crit.emplace_back(st.pct_key[i] = -st.classes.info(st.cls[i]).pct, t);
+    if (f & kJoinable) st.joinable.push_back(t);
   }
-  std::sort(st->actives.begin(), st->actives.end());
-  std::sort(st->crit.begin(), st->crit.end());
-  state_ = std::move(st);
+  std::sort(st.actives.begin(), st.actives.end());
+  std::sort(st.crit.begin(), st.crit.end());
+  st.ready = true;
 }
 
 void DptssSelector::on_task_changed(const BeliefSnapshot& s, int task) {
-  if (!state_) throw InputError("DptssSelector: on_task_changed before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: on_task_changed before rebuild");
   if (s.mission == nullptr || !state_->g->describes(*s.mission) || s.tasks.size() != state_->g->n)
     throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   if (task < 0 || static_cast<std::size_t>(task) >= s.tasks.size())
@@ -248,7 +258,10 @@ void DptssSelector::on_reqno_changed(const BeliefSnapshot& s, int task) {
 void DptssSelector::on_robot_added(const BeliefSnapshot& s, int robot) {
   if (robot < 0 || static_cast<std::size_t>(robot) + 1 != s.robots.size())
     throw InputError("DptssSelector: an added robot must be the last of the snapshot's robots");
-  if (!state_) throw InputError("DptssSelector: on_robot_added before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: on_robot_added before rebuild");
+  if (s.mission == nullptr || !state_->g->describes(*s.mission) || s.tasks.size() != state_->g->n ||
+      s.self < 0 || static_cast<std::size_t>(s.self) >= s.robots.size())
+    throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   State& st = *state_;
   const std::vector<char> changed = st.classes.set_team(*st.g, s);
   for (std::uint32_t i = 0; i < st.g->n; ++i)
@@ -256,7 +269,10 @@ void DptssSelector::on_robot_added(const BeliefSnapshot& s, int robot) {
 }
 
 void DptssSelector::on_robot_failed(const BeliefSnapshot& s, int robot) {
-  if (!state_) throw InputError("DptssSelector: on_robot_failed before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: on_robot_failed before rebuild");
+  if (s.mission == nullptr || !state_->g->describes(*s.mission) || s.tasks.size() != state_->g->n ||
+      s.self < 0 || static_cast<std::size_t>(s.self) >= s.robots.size())
+    throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   if (robot < 0 || static_cast<std::size_t>(robot) >= s.robots.size())
     throw InputError("DptssSelector: robot index " + std::to_string(robot) + " out of range");
   State& st = *state_;
@@ -268,7 +284,7 @@ void DptssSelector::on_robot_failed(const BeliefSnapshot& s, int robot) {
 }
 
 void DptssSelector::on_costs_changed(const BeliefSnapshot& s) {
-  if (!state_) throw InputError("DptssSelector: used before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: used before rebuild");
   if (s.mission == nullptr || !state_->g->describes(*s.mission) || s.costs == nullptr)
     throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   State& st = *state_;
@@ -277,7 +293,7 @@ void DptssSelector::on_costs_changed(const BeliefSnapshot& s) {
 }
 
 Decision DptssSelector::decide(const BeliefSnapshot& s) const {
-  if (!state_) throw InputError("DptssSelector: decide before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: decide before rebuild");
   const State& st = *state_;
   const MissionGraph& g = *st.g;
   if (s.mission == nullptr || !g.describes(*s.mission) || s.tasks.size() != g.n || s.costs == nullptr)
@@ -345,17 +361,16 @@ Decision DptssSelector::decide(const BeliefSnapshot& s) const {
     d.kind = d.task >= 0 ? DecisionKind::join : DecisionKind::idle;
   }
 
-  const std::size_t want = std::min(preview, st.n_eligible);
-  for (std::size_t k = 0; k < st.actives.size() && k < want; ++k) d.rough_schedule.push_back(st.actives[k].second);
-  if (d.rough_schedule.size() < want)
-    for (const int i : st.inactive_part(s, want - d.rough_schedule.size())) d.rough_schedule.push_back(i);
+  // Only S_R's head of active tasks: it is what t_s comes from, and the inactive tail would cost
+  // an O(n + e) pass per decision (rough_schedule() gives it).
+  for (std::size_t k = 0; k < st.actives.size() && k < preview; ++k) d.rough_schedule.push_back(st.actives[k].second);
   return d;
 }
 
 namespace {
 
 bool has(const std::unique_ptr<DptssSelector::State>& st, int task, std::uint8_t bit) {
-  if (!st) throw InputError("DptssSelector: queried before rebuild");
+  if (!st || !st->ready) throw InputError("DptssSelector: queried before rebuild");
   if (task < 0 || static_cast<std::uint32_t>(task) >= st->g->n)
     throw InputError("DptssSelector: task index " + std::to_string(task) + " out of range");
   return (st->flags[static_cast<std::size_t>(task)] & bit) != 0;
@@ -363,7 +378,7 @@ bool has(const std::unique_ptr<DptssSelector::State>& st, int task, std::uint8_t
 
 std::vector<int> with(const std::unique_ptr<DptssSelector::State>& st, std::uint8_t bit, std::uint8_t without) {
   std::vector<int> out;
-  if (!st) throw InputError("DptssSelector: queried before rebuild");
+  if (!st || !st->ready) throw InputError("DptssSelector: queried before rebuild");
   for (std::uint32_t i = 0; i < st->g->n; ++i)
     if ((st->flags[i] & bit) && !(st->flags[i] & without)) out.push_back(static_cast<int>(i));
   return out;
@@ -386,19 +401,19 @@ int DptssSelector::other_suitable_robots(int t) const {
 std::vector<int> DptssSelector::eligible_tasks() const { return with(state_, kEligible, 0); }
 std::vector<int> DptssSelector::inactive_tasks() const { return with(state_, kEligible, kActive); }
 std::vector<int> DptssSelector::active_tasks() const {
-  if (!state_) throw InputError("DptssSelector: queried before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: queried before rebuild");
   std::vector<int> out;
   for (const auto& a : state_->actives) out.push_back(a.second);
   return out;
 }
 std::vector<int> DptssSelector::critical_list() const {
-  if (!state_) throw InputError("DptssSelector: queried before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: queried before rebuild");
   std::vector<int> out;
   for (const auto& c : state_->crit) out.push_back(c.second);
   return out;
 }
 std::vector<int> DptssSelector::joinable_tasks() const {
-  if (!state_) throw InputError("DptssSelector: queried before rebuild");
+  if (!state_ || !state_->ready) throw InputError("DptssSelector: queried before rebuild");
   return state_->joinable;
 }
 

@@ -96,26 +96,42 @@ std::vector<char> RequirementClasses::set_team(const MissionGraph& g, const Beli
     keys_.clear();
     extra_.clear();
     infos_.clear();
+    robot_caps_.clear();
     for (std::uint32_t r = 0; r < g.reqs.size(); ++r) keys_.emplace_back(r, g.reqs[r].reqno);
   }
-  std::map<std::vector<int>, int> ids;
-  profiles_.clear();
-  self_profile_ = -1;
-  for (std::size_t k = 0; k < s.robots.size(); ++k) {
-    const auto& robot = s.robots[k];
-    const bool self = static_cast<int>(k) == s.self;
-    if (!robot.alive && !self) continue;  // self is running, so it counts whatever others believe
-    std::vector<int> caps;
-    for (const auto& c : robot.capabilities)
-      if (const auto it = g.cap_ids.find(c); it != g.cap_ids.end()) caps.push_back(it->second);
-    std::sort(caps.begin(), caps.end());
-    caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
-    const auto [it, added] = ids.emplace(caps, static_cast<int>(profiles_.size()));
-    if (added) profiles_.push_back({std::move(caps), 0});
-    ++profiles_[static_cast<std::size_t>(it->second)].alive;
-    if (self) self_profile_ = it->second;
+  bool same_team = !fresh && robot_caps_.size() == s.robots.size() && self_ == s.self;
+  for (std::size_t k = 0; same_team && k < s.robots.size(); ++k) same_team = robot_caps_[k] == s.robots[k].capabilities;
+  if (!same_team) {
+    // Profiles over the capabilities the mission names; others cannot matter.
+    std::map<std::vector<int>, int> ids;
+    profiles_.clear();
+    robot_caps_.clear();
+    robot_profile_.clear();
+    self_ = s.self;
+    for (std::size_t k = 0; k < s.robots.size(); ++k) {
+      std::vector<int> caps;
+      for (const auto& c : s.robots[k].capabilities)
+        if (const auto it = g.cap_ids.find(c); it != g.cap_ids.end()) caps.push_back(it->second);
+      std::sort(caps.begin(), caps.end());
+      caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
+      const auto [it, added] = ids.emplace(caps, static_cast<int>(profiles_.size()));
+      if (added) profiles_.push_back({std::move(caps), 0});
+      robot_profile_.push_back(it->second);
+      robot_caps_.push_back(s.robots[k].capabilities);
+    }
+    self_profile_ = robot_profile_[static_cast<std::size_t>(s.self)];
   }
-  std::vector<char> changed(keys_.size(), 1);
+  std::vector<int> alive(profiles_.size(), 0);
+  for (std::size_t k = 0; k < s.robots.size(); ++k)
+    // Self is running, so it counts whatever others believe about it.
+    if (s.robots[k].alive || static_cast<int>(k) == s.self) ++alive[static_cast<std::size_t>(robot_profile_[k])];
+  bool same_alive = same_team;
+  for (std::size_t p = 0; p < profiles_.size(); ++p) {
+    same_alive &= profiles_[p].alive == alive[p];
+    profiles_[p].alive = alive[p];
+  }
+  std::vector<char> changed(keys_.size(), 0);
+  if (same_alive) return changed;
   infos_.resize(keys_.size());
   for (std::size_t c = 0; c < keys_.size(); ++c) {
     const ClassInfo next = compute(g.reqs[keys_[c].first], keys_[c].second);
@@ -125,14 +141,12 @@ std::vector<char> RequirementClasses::set_team(const MissionGraph& g, const Beli
   return changed;
 }
 
-std::uint32_t RequirementClasses::class_of(const MissionGraph& g, std::uint32_t task, int reqno) {
-  const std::uint32_t r = g.req[task];
-  if (keys_[r].second == reqno) return r;
+std::uint32_t RequirementClasses::changed_class(std::uint32_t r, int reqno) {
   const std::uint64_t key = (static_cast<std::uint64_t>(r) << 32) | static_cast<std::uint32_t>(reqno);
   const auto [it, added] = extra_.emplace(key, static_cast<std::uint32_t>(keys_.size()));
   if (added) {
     keys_.emplace_back(r, reqno);
-    infos_.push_back(compute(g.reqs[r], reqno));
+    infos_.push_back(compute(g_->reqs[r], reqno));
   }
   return it->second;
 }

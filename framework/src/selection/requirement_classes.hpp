@@ -31,7 +31,12 @@ class RequirementClasses {
   // Regroups the team by profile and recomputes every class. Returns, per class, whether its
   // values changed (all true on the first call).
   std::vector<char> set_team(const MissionGraph& g, const BeliefSnapshot& s);
-  [[nodiscard]] std::uint32_t class_of(const MissionGraph& g, std::uint32_t task, int reqno);
+  // Class of a task with the given current reqno. Inline: it runs once per task and decision,
+  // and a task almost always has its mission reqno.
+  [[nodiscard]] std::uint32_t class_of(const MissionGraph& g, std::uint32_t task, int reqno) {
+    const std::uint32_t r = g.req[task];
+    return keys_[r].second == reqno ? r : changed_class(r, reqno);
+  }
   [[nodiscard]] const ClassInfo& info(std::uint32_t c) const { return infos_[c]; }
   [[nodiscard]] std::size_t memory_bytes() const;
 
@@ -41,9 +46,14 @@ class RequirementClasses {
     int alive{0};           // robots of this profile believed alive (self always counted)
   };
   [[nodiscard]] ClassInfo compute(const Requirement& r, int reqno) const;
+  [[nodiscard]] std::uint32_t changed_class(std::uint32_t requirement, int reqno);
 
   const MissionGraph* g_{nullptr};
   std::vector<Profile> profiles_;
+  // The team as last seen, so that a call with the same robots only recounts who is alive.
+  std::vector<std::vector<std::string>> robot_caps_;
+  std::vector<int> robot_profile_;
+  int self_{-1};
   int self_profile_{-1};
   std::vector<std::pair<std::uint32_t, int>> keys_;  // class -> (requirement, reqno)
   std::unordered_map<std::uint64_t, std::uint32_t> extra_;  // (requirement, reqno) -> class

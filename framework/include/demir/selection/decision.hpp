@@ -22,8 +22,9 @@ struct Decision {
   DecisionKind kind{DecisionKind::idle};
   int task{-1};  // the selected task (dense index); -1 when idle
 
-  // Diagnostics. `rough_schedule` holds the first entries of S_R (how many: the policy's
-  // `schedule_preview` param; the full S_R is DptssSelector::rough_schedule()).
+  // Diagnostics. `rough_schedule` holds the head of S_R made of active tasks (at most the
+  // policy's `schedule_preview` entries): the part t_s is chosen from. The whole S_R, with its
+  // inactive tail, is DptssSelector::rough_schedule().
   std::vector<int> rough_schedule;
   std::size_t rough_schedule_size{0};  // |S_R| = |T_E|
   std::size_t eligible{0};             // |T_E|

@@ -1,0 +1,182 @@
+// One DPTSS decision against a plain Kahn topological sort of the same DAG (the baseline, same
+// run), and one repair after a task completion against a full rebuild. Random layered DAGs with
+// e ~ 2n, 50 robots of 4 capability types. Ratios: docs/performance.md, "Task selection".
+#include <demir/selection/dptss_selector.hpp>
+#include <demir/selection/selection_policy.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+
+namespace {
+
+using namespace demir;
+using namespace demir::selection;
+
+struct VectorCosts final : CostOracle {
+  std::vector<double> c;
+  double cost(int t) const override { return c[static_cast<std::size_t>(t)]; }
+  double join_cost(int t) const override { return c[static_cast<std::size_t>(t)]; }
+};
+
+struct Bench {
+  Mission mission;
+  Team team;
+  VectorCosts costs;
+  BeliefSnapshot snapshot;
+  std::vector<std::uint32_t> off, adj;  // successors, CSR, for the baseline
+  std::size_t edges{0};
+};
+
+// Layers of ~sqrt(n) tasks; each task after the first layer has two distinct predecessors in the
+// previous layer. Requirements drawn from six kinds over the capabilities a, b, c.
+std::unique_ptr<Bench> make(int n) {
+  auto b = std::make_unique<Bench>();
+  std::mt19937_64 rng(42);
+  const int width = std::max(2, static_cast<int>(std::sqrt(n)));
+  const std::vector<std::pair<std::vector<std::string>, int>> kinds{
+      {{"a"}, 1}, {{"b"}, 1}, {{"a", "b"}, 1}, {{"c"}, 2}, {{}, 1}, {{"a"}, 3}};
+  for (int i = 0; i < n; ++i) {
+    Task t;
+    t.id = "t" + std::to_string(i);
+    t.type = "work";
+    const auto& k = kinds[rng() % kinds.size()];
+    Slot s;
+    s.capabilities = k.first;
+    s.count = k.second;
+    t.slots = {s};
+    t.reqcs = static_cast<double>(rng() % 5);
+    const int layer = i / width;
+    if (layer > 0) {
+      const int lo = (layer - 1) * width;
+      const int a = lo + static_cast<int>(rng() % static_cast<unsigned>(width));
+      int c = lo + static_cast<int>(rng() % static_cast<unsigned>(width));
+      if (c == a) c = lo + (a - lo + 1) % width;
+      t.deps = {"t" + std::to_string(a), "t" + std::to_string(c)};
+    }
+    b->mission.add(std::move(t));
+    b->costs.c.push_back(static_cast<double>(rng() % 1000) / 10.0);
+  }
+  b->mission.index();
+  const std::vector<std::vector<std::string>> types{{"a"}, {"b"}, {"a", "b"}, {"c"}};
+  for (int r = 0; r < 50; ++r) {
+    RobotSpec spec;
+    spec.id = "r" + std::to_string(r);
+    spec.capabilities = types[static_cast<std::size_t>(r % 4)];
+    b->team.robots.push_back(spec);
+  }
+  b->snapshot = BeliefSnapshot::initial(b->mission, b->team, 2, b->costs);  // r2: {a, b}
+  b->snapshot.curcs = 1000;
+  const auto& succ = b->mission.successors();
+  b->off.push_back(0);
+  for (const auto& l : succ) {
+    for (const int v : l) b->adj.push_back(static_cast<std::uint32_t>(v));
+    b->off.push_back(static_cast<std::uint32_t>(b->adj.size()));
+  }
+  b->edges = b->adj.size();
+  return b;
+}
+
+Bench& cached(int n) {
+  static std::map<int, std::unique_ptr<Bench>> all;
+  auto& b = all[n];
+  if (!b) b = make(n);
+  return *b;
+}
+
+void BM_KahnTopo(benchmark::State& state) {
+  const Bench& b = cached(static_cast<int>(state.range(0)));
+  const std::size_t n = b.off.size() - 1;
+  std::vector<std::uint32_t> indeg(n), order(n);
+  for (auto _ : state) {
+    std::fill(indeg.begin(), indeg.end(), 0);
+    for (const std::uint32_t v : b.adj) ++indeg[v];
+    std::size_t head = 0, tail = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (indeg[i] == 0) order[tail++] = i;
+    while (head < tail) {
+      const std::uint32_t u = order[head++];
+      for (std::uint32_t e = b.off[u]; e < b.off[u + 1]; ++e)
+        if (--indeg[b.adj[e]] == 0) order[tail++] = b.adj[e];
+    }
+    benchmark::DoNotOptimize(order.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["edges"] = static_cast<double>(b.edges);
+}
+
+// Full DPTSS from the snapshot: sets, L_C, Algorithms 2 and 3 (the policy's decide()).
+void BM_DptssDecision(benchmark::State& state) {
+  const Bench& b = cached(static_cast<int>(state.range(0)));
+  auto policy = make_selection_policy("dptss", Params());
+  Decision d;
+  for (auto _ : state) {
+    d = policy->decide(b.snapshot);
+    benchmark::DoNotOptimize(d.task);
+  }
+  DptssSelector sel;
+  sel.rebuild(b.snapshot);
+  state.counters["belief_B_per_task"] =
+      static_cast<double>(memory_bytes(b.snapshot) + sel.memory_bytes()) / static_cast<double>(b.mission.size());
+  state.counters["active"] = static_cast<double>(d.active);
+}
+
+// The same, plus the whole rough schedule S_R materialised (Algorithm 1 in full).
+void BM_DptssDecisionWithFullSchedule(benchmark::State& state) {
+  const Bench& b = cached(static_cast<int>(state.range(0)));
+  DptssSelector sel;
+  for (auto _ : state) {
+    sel.rebuild(b.snapshot);
+    const Decision d = sel.decide(b.snapshot);
+    const std::vector<int> sr = sel.rough_schedule(b.snapshot);
+    benchmark::DoNotOptimize(d.task);
+    benchmark::DoNotOptimize(sr.data());
+  }
+}
+
+// One repair: the top active task is achieved (by another robot), on_task_achieved, decide.
+// The snapshot is restored and the selector rebuilt (untimed) when the active tasks run out.
+void BM_RepairAfterCompletion(benchmark::State& state) {
+  Bench& b = cached(static_cast<int>(state.range(0)));
+  BeliefSnapshot s = b.snapshot;
+  DptssSelector sel;
+  sel.rebuild(s);
+  for (auto _ : state) {
+    std::vector<int> top = sel.active_tasks();
+    if (top.empty()) {
+      state.PauseTiming();
+      s = b.snapshot;
+      sel.rebuild(s);
+      top = sel.active_tasks();
+      state.ResumeTiming();
+    }
+    const int t = top.front();
+    s.tasks[static_cast<std::size_t>(t)].precinfo.state = TaskState::achieved;
+    sel.on_task_achieved(s, t);
+    const Decision d = sel.decide(s);
+    benchmark::DoNotOptimize(d.task);
+  }
+}
+
+// The repair loop's active_tasks() copy is part of the timed work above; this measures it alone
+// so it can be told apart from the repair itself.
+void BM_ActiveListCopy(benchmark::State& state) {
+  const Bench& b = cached(static_cast<int>(state.range(0)));
+  DptssSelector sel;
+  sel.rebuild(b.snapshot);
+  for (auto _ : state) {
+    const std::vector<int> a = sel.active_tasks();
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_KahnTopo)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DptssDecision)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DptssDecisionWithFullSchedule)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RepairAfterCompletion)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveListCopy)->Arg(10000)->Unit(benchmark::kMicrosecond);

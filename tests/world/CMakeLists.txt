@@ -1,6 +1,6 @@
 # Physics: the controllers on a trivial integrator and on the engines, and the world contract
 # once per world plugin that exists in this build (same naming as tests/contract).
-add_executable(demir_world_tests test_controllers.cpp test_robot_model.cpp)
+add_executable(demir_world_tests test_controllers.cpp test_robot_model.cpp test_engines.cpp)
 target_link_libraries(demir_world_tests PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(demir_world_tests)
 gtest_discover_tests(demir_world_tests TEST_PREFIX world. PROPERTIES LABELS world)

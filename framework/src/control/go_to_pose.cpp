@@ -41,6 +41,13 @@ RobotCommand GoToPose::step(const RobotState& s) {
         front = std::max(front, closeness);
         (a > 0 ? left : right) = std::max(a > 0 ? left : right, closeness);
       }
+      // Beside or before something, keep moving along it even when the goal is off to the side:
+      // that is what gets the robot round the obstacle instead of waiting in front of it.
+      const double skirting = std::max({front, side_left, side_right});
+      if (skirting > 0.0) {
+        const double towards = std::max(0.0, std::cos(err)), along = 0.5 * skirting;
+        if (along > towards) cmd.linear = opt_.max_speed * along * std::min(1.0, dist / opt_.slow_radius);
+      }
       if (front > 0.0) {
         const double away = right > left ? 1.0 : (left > right ? -1.0 : 1.0);  // a tie turns left
         cmd.angular = std::clamp((1.0 - front) * cmd.angular + front * away * opt_.avoid_gain, -opt_.max_turn, opt_.max_turn);

@@ -1,7 +1,8 @@
 // Box2D world model: the arena seen from above. Box2D has no ground, so ground friction is a
 // b2FrictionJoint from every object to a static ground body (max force μ·m·g), and a robot's
-// wheels are a force-limited velocity controller along its heading plus a force-limited
-// sideways grip. Pushing is therefore physical: a robot presses on a box with at most
+// wheels are a friction joint to a kinematic body moving at the commanded velocity (max force
+// `max_force`, the same in every direction: Box2D has no per-axis limit, so `max_lateral_force`
+// is not used here; max torque `max_torque`). Pushing is therefore physical: a robot presses on a box with at most
 // `max_force`, and the box moves only when the pushers together beat its friction.
 #include <demir/control/placement.hpp>
 #include <demir/control/robot_model.hpp>
@@ -93,7 +94,7 @@ class Box2dWorld final : public demir::WorldModel {
     if (!(dt > 0 && std::isfinite(dt))) throw demir::InputError("box2d: step needs dt > 0 s, got " + std::to_string(dt));
     for (auto& r : robots_) {
       handle_grip(r);
-      drive(r, dt);
+      drive(r);
     }
     world_->Step(f(dt), velocity_iterations_, position_iterations_);
     time_ += dt;
@@ -166,6 +167,7 @@ class Box2dWorld final : public demir::WorldModel {
   struct Robot {
     demir::RobotSpec spec;
     b2Body* body{nullptr};
+    b2Body* driver{nullptr};  // kinematic, moving at the command; the wheels pull toward it
     double v{0.0}, w{0.0};
     bool alive{true}, gripper{false}, camera{false};
     demir::RobotCommand::Grip grip{demir::RobotCommand::Grip::none};
@@ -265,6 +267,16 @@ class Box2dWorld final : public demir::WorldModel {
     fd.density = f(model_.mass / (M_PI * spec.radius * spec.radius));
     fd.friction = f(contact_friction_);
     r.body->CreateFixture(&fd);
+    b2BodyDef kd;
+    kd.type = b2_kinematicBody;
+    kd.position = bd.position;
+    kd.angle = bd.angle;
+    r.driver = world_->CreateBody(&kd);
+    b2FrictionJointDef jd;
+    jd.Initialize(r.driver, r.body, r.body->GetWorldCenter());
+    jd.maxForce = f(model_.max_force);
+    jd.maxTorque = f(model_.max_torque);
+    world_->CreateJoint(&jd);
     robot_index_[spec.id] = robots_.size();
     robots_.push_back(std::move(r));
   }
@@ -275,18 +287,14 @@ class Box2dWorld final : public demir::WorldModel {
     return it->second;
   }
 
-  // Force-limited velocity control: the wheels' traction is what bounds a push.
-  void drive(Robot& r, double dt) {
-    b2Body* b = r.body;
-    const b2Vec2 fwd = b->GetWorldVector(b2Vec2(1.0f, 0.0f));
-    const b2Vec2 lat = b->GetWorldVector(b2Vec2(0.0f, 1.0f));
-    const b2Vec2 vel = b->GetLinearVelocity();
-    const double m = b->GetMass();
-    const double ff = std::clamp(m * (r.v - b2Dot(vel, fwd)) / dt, -model_.max_force, model_.max_force);
-    const double fl = std::clamp(-m * b2Dot(vel, lat) / dt, -model_.max_lateral_force, model_.max_lateral_force);
-    b->ApplyForceToCenter(f(ff) * fwd + f(fl) * lat, true);
-    const double tq = std::clamp(b->GetInertia() * (r.w - b->GetAngularVelocity()) / dt, -model_.max_torque, model_.max_torque);
-    b->ApplyTorque(f(tq), true);
+  // The wheels: a friction joint to a kinematic "driver" body that moves at the commanded
+  // velocity, so the solver drives the robot toward it with at most max_force and max_torque,
+  // solved together with the contacts; a blocked robot therefore pushes with exactly max_force.
+  void drive(Robot& r) {
+    const float a = r.body->GetAngle();
+    r.driver->SetTransform(r.body->GetPosition(), a);
+    r.driver->SetLinearVelocity(f(r.v) * b2Vec2(std::cos(a), std::sin(a)));
+    r.driver->SetAngularVelocity(f(r.w));
   }
 
   void handle_grip(Robot& r) {
@@ -372,7 +380,7 @@ DEMIR_REGISTER_WORLD_MODEL(Box2dWorld, "box2d", "1.0.0",
     max_wheel_speed: 10.0      # rad/s (default 10; with the wheel radius ≈ 0.075 m/s)
     robot_mass: 0.08           # kg (default 0.08, the Khepera II's 80 g)
     max_force: 0.5             # N, drive traction along the heading: bounds a push (default 0.5)
-    max_lateral_force: 1.0     # N, sideways grip of the wheels (default 1.0)
+    max_lateral_force: 1.0     # N, sideways grip (default 1.0; unused by box2d: its grip is max_force in every direction)
     max_torque: 0.01           # N·m, yaw torque of the drive (default 0.01)
     ir_range: 0.1              # m, IR sensor range from the rim (default 0.1)
     gripper_reach: 0.03        # m, rim-to-rim gap within which an item can be gripped (default 0.03)

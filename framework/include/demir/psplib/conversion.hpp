@@ -1,0 +1,32 @@
+#pragma once
+// PSPLIB → demir (docs/psplib.md): one robot per unit of each renewable resource's capacity,
+// with capability `R<k>` for resource k, ids `r<k>_<u>`; job j becomes task `j<j>` of type
+// `work` (relinfo `duration`), with one slot of r_jk robots with capability R<k> for each
+// resource it requests, and deps from the successor lists. The dummy source and sink are
+// dropped and their arcs rewired. The world is `abstract`: only time and resources matter.
+#include <demir/mission/mission.hpp>
+#include <demir/mission/team.hpp>
+#include <demir/psplib/instance.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace demir::psplib {
+
+struct ConversionOptions {
+  std::uint64_t seed{1};
+  double time_step{0.1};    // s; one PSPLIB period is one simulated second
+  double time_limit{0.0};   // s; 0 = ten times the instance's horizon
+  std::string selection{"dptss"};
+};
+
+struct Converted {
+  Mission mission;  // indexed
+  Team team;
+};
+
+DEMIR_API Converted convert(const Instance& instance);
+// A complete run config (docs/config.md) with the mission inline, as `demir import psplib` writes it.
+DEMIR_API std::string run_config_yaml(const Instance& instance, const ConversionOptions& options = {});
+
+}  // namespace demir::psplib

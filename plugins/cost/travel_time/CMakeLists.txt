@@ -1,0 +1,1 @@
+demir_add_plugin(travel_time SOURCES travel_time.cpp)

@@ -1,0 +1,159 @@
+// work: the coalition gathers at an optional location, then works there together for a given
+// time (a PSPLIB job, a cleaning or inspection task). Joint work time is counted only while
+// the agent says the whole coalition is in place (ExecutionContext::coalition_in_place()).
+#include <demir/sdk/register.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+struct WorkSpec {
+  double duration{0.0};
+  std::optional<demir::Vec2> location;
+};
+
+WorkSpec read(const demir::Task& task) {
+  WorkSpec w;
+  w.duration = task.relinfo.number("duration", 0.0, "s");
+  w.location = task.relinfo.vec2("location");
+  return w;
+}
+
+class WorkExecution final : public demir::TaskExecution {
+ public:
+  WorkExecution(WorkSpec spec, double tolerance, double heading_tolerance)
+      : spec_(std::move(spec)), tolerance_(tolerance), heading_tolerance_(heading_tolerance) {}
+
+  demir::Progress step(demir::ExecutionContext& ctx) override {
+    demir::Progress p;
+    if (!in_place_) in_place_ = !spec_.location || !ctx.spatial() || drive(ctx);
+    if (!in_place_) {
+      p.detail = "going to the work location";
+      return p;
+    }
+    ctx.command({});  // stand still while working
+    p.in_place = true;
+    if (!ctx.coalition_in_place()) {
+      p.detail = "waiting for the coalition";
+      p.fraction = fraction();
+      return p;
+    }
+    worked_ += ctx.dt();
+    // A relative epsilon, so that summing dt steps (0.05 × 20 ≠ 1.0 exactly) does not cost a tick.
+    if (worked_ >= spec_.duration * (1.0 - 1e-9)) {
+      p.status = demir::Progress::Status::achieved;
+      p.fraction = 1.0;
+      p.detail = "done";
+      return p;
+    }
+    p.fraction = fraction();
+    p.detail = "working";
+    return p;
+  }
+
+  [[nodiscard]] std::string save() const override {
+    std::ostringstream out;
+    out.precision(17);
+    out << "worked=" << worked_ << ";in_place=" << (in_place_ ? 1 : 0);
+    return out.str();
+  }
+
+ private:
+  [[nodiscard]] double fraction() const {
+    return spec_.duration > 0.0 ? std::clamp(worked_ / spec_.duration, 0.0, 1.0) : 0.0;
+  }
+
+  // Turn toward the location, then drive straight at it; true once within tolerance.
+  bool drive(demir::ExecutionContext& ctx) {
+    const auto& pose = ctx.state().pose;
+    const demir::Vec2 to = *spec_.location - pose.position;
+    const double dist = to.norm();
+    if (dist <= tolerance_) {
+      ctx.command({});
+      return true;
+    }
+    const double dt = ctx.dt() > 0.0 ? ctx.dt() : 1.0;
+    const double error = demir::wrap_angle(std::atan2(to.y(), to.x()) - pose.heading);
+    demir::RobotCommand cmd;
+    cmd.angular = error / dt;  // the world clamps it to what the body can do
+    // Slow down on the last step so as not to overshoot; drive only when roughly aligned.
+    if (std::abs(error) <= heading_tolerance_) cmd.linear = std::min(ctx.spec().max_speed, dist / dt) * std::cos(error);
+    ctx.command(cmd);
+    return false;
+  }
+
+  WorkSpec spec_;
+  double tolerance_;
+  double heading_tolerance_;
+  bool in_place_{false};
+  double worked_{0.0};
+};
+
+class Work final : public demir::TaskType {
+ public:
+  explicit Work(const demir::Params& params) {
+    params.allow({"tolerance", "heading_tolerance"});
+    tolerance_ = params.number("tolerance", 0.02, "m");
+    heading_tolerance_ = params.number("heading_tolerance", 0.05, "rad");
+    if (tolerance_ <= 0.0) params.fail("tolerance", "must be > 0 m");
+    if (heading_tolerance_ <= 0.0 || heading_tolerance_ >= M_PI / 2)
+      params.fail("heading_tolerance", "must be in (0, pi/2) rad");
+  }
+
+  void validate(const demir::Task& task, const demir::Scenario& scenario) const override {
+    const auto& r = task.relinfo;
+    r.allow({"duration", "location"});
+    (void)r.required_number("duration", "s");
+    if (r.has("location")) {
+      const demir::Vec2 at = r.required_vec2("location");
+      if (at.x() < 0.0 || at.y() < 0.0 || at.x() > scenario.arena.x() || at.y() > scenario.arena.y()) {
+        std::ostringstream msg;
+        msg << "location [" << at.x() << ", " << at.y() << "] m is outside the arena [0, " << scenario.arena.x()
+            << "] x [0, " << scenario.arena.y() << "]";
+        r.fail("location", msg.str());
+      }
+    }
+  }
+
+  [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+
+  [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task,
+                                                          const demir::WorldView& world) const override {
+    return world.spatial() ? read(task).location : std::nullopt;
+  }
+  [[nodiscard]] std::optional<demir::Vec2> final_location(const demir::Task& task,
+                                                          const demir::WorldView& world) const override {
+    return start_location(task, world);
+  }
+  [[nodiscard]] double estimated_duration(const demir::Task& task, const demir::WorldView&) const override {
+    return read(task).duration;
+  }
+
+  [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task,
+                                                            demir::ExecutionContext&) const override {
+    return std::make_unique<WorkExecution>(read(task), tolerance_, heading_tolerance_);
+  }
+
+ private:
+  double tolerance_{0.02};
+  double heading_tolerance_{0.05};
+};
+
+}  // namespace
+
+DEMIR_REGISTER_TASK_TYPE(Work, "work", "1.0.0",
+                         "Gather at an optional location, then work there together for a duration",
+                         R"(task_types:
+  work:
+    tolerance: 0.02          # m; a robot is at the location when this close (default 0.02)
+    heading_tolerance: 0.05  # rad; drives forward only when aimed this well (default 0.05)
+# a task of this type:
+#   - id: j2
+#     type: work
+#     slots: [{capabilities: [R1], count: 4}]
+#     relinfo:
+#       duration: 8          # s of joint work once the coalition is in place (required, >= 0)
+#       location: [1.0, 2.0] # m, inside the arena; where to gather (optional; ignored without space)
+)")

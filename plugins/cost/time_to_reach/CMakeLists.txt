@@ -1,0 +1,1 @@
+demir_add_plugin(time_to_reach SOURCES time_to_reach.cpp)

@@ -1,0 +1,1 @@
+demir_add_plugin(time_to_transport SOURCES time_to_transport.cpp)

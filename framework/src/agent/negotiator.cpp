@@ -195,6 +195,16 @@ void Agent::resolve_awards(Outbox& out) {
     }
   }
   if (fresh.empty()) return;
+  // An award for a task we are auctioning ourselves (we missed its announce or first award):
+  // the coalition already exists, so our auction gives way and we join.
+  for (const auto& [from, a] : fresh) {
+    const int t = beliefs_.task_index(a.task);
+    for (auto& [aid, mine] : auctions_)
+      if (mine.task == t && mine.keep.empty() && !mine.awarding) {
+        cancel_auction(aid, "joined the coalition of " + from, out);
+        break;
+      }
+  }
   // Different-task conflict: several awards at once, only one can be taken — the tie-break rule
   // (GPR by default) decides, the same way on every robot.
   auto claim = [&](const std::pair<std::string, protocol::Award>& p) {

@@ -124,15 +124,17 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
     if (ti.id == s.task) info = &ti;
   if (!info) return;
   if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;
-  // Two coalitions executing the same task: the cheaper goes on (equal: the lower lowest id).
-  if (cur_ && cur_->task == t && !contains(cur_->members, from) && s.executing && cur_->started &&
-      cur_->leader == id()) {
+  // Two coalitions holding the same task (a partition let both form): the cheaper goes on
+  // (equal: the one with the lower lowest member id), whether they have started or not yet.
+  if (cur_ && cur_->task == t && !contains(cur_->members, from) && !contains(info->members, id()) &&
+      !info->members.empty() && cur_->leader == id()) {
     const auto theirs = *std::min_element(info->members.begin(), info->members.end());
     const auto mine = *std::min_element(cur_->members.begin(), cur_->members.end());
     const bool we_lose = info->cost < cur_->cost || (info->cost == cur_->cost && theirs < mine);
     if (we_lose) {
       const auto members = cur_->members;
-      emit({.type = "task_stopped", .task = s.task, .robots = members, .reason = "duplicate execution: " + from}, out);
+      if (cur_->started)
+        emit({.type = "task_stopped", .task = s.task, .robots = members, .reason = "duplicate execution: " + from}, out);
       send("", protocol::Stop{s.task, members, "duplicate execution"}, out);
       drop_task(t);
       beliefs_.mark_in_execution(t, info->members, info->cost, info->eta);

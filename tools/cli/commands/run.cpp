@@ -53,6 +53,7 @@ std::function<int()> setup(CLI::App& app) {
     opt.trajectory_period = *traj;
     for (const auto& f : *fails) opt.failures.push_back(parse_failure(f));
     demir::PluginLoader loader;
+    (void)demir::validate_plugins(cfg, loader);  // every plugin refusal at once, with FILE:LINE:COL
     const auto r = demir::sim::run(cfg, opt, loader);
     if (!*quiet)
       std::cerr << (r.achieved ? "achieved" : "not achieved") << " (" << r.reason << ") at t = " << r.end_time << " s, "

@@ -192,8 +192,17 @@ std::string Params::as_string() const {
 Vec2 Params::as_vec2() const { return to_vec2(node_, file_, "value"); }
 
 void Params::allow(const std::vector<std::string>& known) const {
-  if (!node_.IsDefined() || node_.IsNull()) return;
-  if (!node_.IsMap()) fail(std::string("expected a mapping, found ") + type_name(node_));
+  auto errors = unknown_keys(known);
+  if (!errors.empty()) throw errors.front();
+}
+
+std::vector<InputError> Params::unknown_keys(const std::vector<std::string>& known) const {
+  std::vector<InputError> errors;
+  if (!node_.IsDefined() || node_.IsNull()) return errors;
+  if (!node_.IsMap()) {
+    errors.emplace_back(location(), std::string("expected a mapping, found ") + type_name(node_));
+    return errors;
+  }
   for (const auto& kv : node_) {
     const std::string k = kv.first.Scalar();
     if (std::find(known.begin(), known.end(), k) != known.end()) continue;
@@ -204,8 +213,9 @@ void Params::allow(const std::vector<std::string>& known) const {
       msg += "; expected one of:";
       for (const auto& c : known) msg += " " + c;
     }
-    throw InputError(mark_of(kv.first, file_), msg);
+    errors.emplace_back(mark_of(kv.first, file_), msg);
   }
+  return errors;
 }
 
 std::string Params::dump() const {

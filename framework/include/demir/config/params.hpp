@@ -50,6 +50,9 @@ class DEMIR_API Params {
 
   // Refuses any key not in `known` (with the nearest known key suggested).
   void allow(const std::vector<std::string>& known) const;
+  // Every key not in `known`, one error each (what allow() throws first), so a loader can
+  // report them all at once. Also refuses a block that is not a mapping.
+  [[nodiscard]] std::vector<InputError> unknown_keys(const std::vector<std::string>& known) const;
 
   [[nodiscard]] SourceLocation location() const;                        // of this block
   [[nodiscard]] SourceLocation location(const std::string& key) const;  // of key's value

@@ -8,8 +8,11 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace demir {
+
+class PluginLoader;
 
 // A plugin chosen by id, with its parameter block.
 struct PluginChoice {
@@ -55,5 +58,35 @@ DEMIR_API Mission load_mission(const std::string& path);
 // blow up ("billion laughs"). Used for every file demir reads.
 DEMIR_API YAML::Node load_yaml_file(const std::string& path);
 DEMIR_API YAML::Node load_yaml_string(const std::string& text, const std::string& name);
+
+// The same from an already loaded top-level block (tests, inline text). A run config's
+// relative `mission:` path is resolved against the directory of `root.file()`.
+DEMIR_API Mission parse_mission(const Params& root);
+DEMIR_API RunConfig parse_run_config(const Params& root);
+
+// A run config names a team or a mission file; anything else is read as a mission.
+enum class InputKind { mission, run_config };
+DEMIR_API InputKind detect_input_kind(const YAML::Node& root);
+
+// Every slot of every task can be filled: at least `count` robots have all the slot's
+// capabilities (and capacity >= reqcs), and enough distinct robots exist for all slots together
+// (a robot fills at most one slot of a task). Throws InputErrors naming the capabilities and
+// how many robots have them. `extra_caps` adds, per task type, capabilities every member needs.
+DEMIR_API void validate_staffing(const Mission& mission, const Team& team,
+                                 const std::map<std::string, std::vector<std::string>>& extra_caps = {});
+
+// Plugin-dependent validation. Checks that every named plugin exists for its kind (reported at
+// the YAML location that named it, with the loader's explanation), creates the task types,
+// cost functions, tie-break rule and world model with their parameter blocks (so their own
+// `allow()` checks run; transports are only looked up: creating one may open sockets), calls
+// each task type's validate() on its tasks, and re-checks staffing with the task types'
+// required capabilities. Throws InputErrors listing every problem.
+// With MissingPlugin::skip, absent plugins are not errors: they are returned, e.g.
+// "world_model 'kinematic'", and whatever depends on them is not checked.
+enum class MissingPlugin { error, skip };
+DEMIR_API std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader& loader,
+                                                    MissingPlugin missing = MissingPlugin::error);
+DEMIR_API std::vector<std::string> validate_plugins(const Mission& mission, PluginLoader& loader,
+                                                    MissingPlugin missing = MissingPlugin::error);
 
 }  // namespace demir

@@ -16,6 +16,7 @@ namespace demir {
 struct Slot {
   std::vector<std::string> capabilities;  // sorted, unique
   int count{1};
+  SourceLocation where;  // where the slot (or the task's reqcap/reqno) was written
 };
 
 enum class TaskState {
@@ -41,6 +42,7 @@ struct Task {
   Params relinfo;                  // task-type-specific; validated by the task type
   double reqcs{0.0};               // consumable capacity the task uses per robot (paper's reqcs), units of the team's capacity
   SourceLocation where;            // where the task was declared
+  SourceLocation type_where;       // where its `type` was written (plugin errors point here)
 
   // reqno: total robots needed, the sum of the slots' counts. May change at run time.
   [[nodiscard]] int reqno() const {

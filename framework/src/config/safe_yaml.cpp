@@ -1,0 +1,168 @@
+// load_yaml_file / load_yaml_string: every YAML file demir reads goes through here.
+// yaml-cpp shares aliased nodes, so a "billion laughs" file is small in memory, but any walk
+// over it (validation, dump, a plugin iterating a list) visits every expansion. We therefore
+// replay the parser's events first, counting the size the document would have with every alias
+// expanded, and refuse it before a node is built. The same pass refuses duplicate keys (yaml-cpp
+// keeps both and silently reads the first) and recursive aliases.
+#include <demir/config/run_config.hpp>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+#include <unordered_map>
+#include <filesystem>
+
+namespace demir {
+
+namespace {
+
+// Far above any real mission (a few thousand nodes), far below what hurts.
+constexpr std::uint64_t kMaxExpandedNodes = 1'000'000;
+// A mission or config is kilobytes; refuse anything that cannot be one before reading it whole.
+constexpr std::uintmax_t kMaxFileBytes = 64ull << 20;
+
+SourceLocation at(const std::string& file, const YAML::Mark& m) {
+  if (m.line < 0) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+class ExpansionGuard final : public YAML::EventHandler {
+ public:
+  explicit ExpansionGuard(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw InputError(at(file_, mark), "more than one YAML document ('---'); expected exactly one");
+  }
+  void OnDocumentEnd() override {}
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    leaf(mark, anchor, &value);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    child(mark, nullptr);
+    const auto it = sizes_.find(anchor);
+    // yaml-cpp has resolved the name; an anchor with no size yet is one still open around us.
+    if (it == sizes_.end())
+      throw InputError(at(file_, mark), "alias refers to a node that contains it (a recursive structure)");
+    add(it->second, mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor, true);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    YAML::anchor_t anchor;
+    std::uint64_t start;
+    bool map;
+    bool expect_key{true};
+    std::unordered_map<std::string, YAML::Mark> keys;
+  };
+
+  // Every node is a key or a value in its parent map, or an element of its parent list.
+  void child(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty() || !stack_.back().map) return;
+    Frame& f = stack_.back();
+    if (f.expect_key && scalar) {
+      const auto [it, fresh] = f.keys.emplace(*scalar, mark);
+      if (!fresh)
+        throw InputError(at(file_, mark), "duplicate key '" + *scalar + "' (first at line " +
+                                              std::to_string(it->second.line + 1) + ", column " +
+                                              std::to_string(it->second.column + 1) + ")");
+    }
+    f.expect_key = !f.expect_key;
+  }
+  void add(std::uint64_t n, const YAML::Mark& mark) {
+    total_ = (n > std::numeric_limits<std::uint64_t>::max() - total_) ? std::numeric_limits<std::uint64_t>::max()
+                                                                        : total_ + n;
+    if (total_ > kMaxExpandedNodes)
+      throw InputError(at(file_, mark), "alias expansion too large (more than " + std::to_string(kMaxExpandedNodes) +
+                                            " nodes once aliases are expanded); refusing a 'billion laughs' document");
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
+    child(mark, value);
+    add(1, mark);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    child(mark, nullptr);
+    add(1, mark);
+    stack_.push_back(Frame{anchor, total_ - 1, map, true, {}});
+  }
+  void close() {
+    if (stack_.empty()) return;
+    const Frame& f = stack_.back();
+    if (f.anchor != YAML::NullAnchor) sizes_[f.anchor] = total_ - f.start;
+    stack_.pop_back();
+  }
+
+  std::string file_;
+  int documents_{0};
+  std::uint64_t total_{0};
+  std::vector<Frame> stack_;
+  std::unordered_map<YAML::anchor_t, std::uint64_t> sizes_;
+};
+
+const char* type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Sequence: return "a list";
+    default: return "something else";
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_string(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      ExpansionGuard guard(name);
+      while (parser.HandleNextDocument(guard)) {
+      }
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(at(name, e.mark), "not valid YAML: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(SourceLocation{name, 0, 0}, "empty document; expected a mapping with keys such as "
+                                                 "'tasks' (a mission) or 'mission' and 'team' (a run config)");
+  if (!root.IsMap())
+    throw InputError(at(name, root.Mark()), std::string("expected a mapping of keys at the top level, found ") +
+                                                type_name(root));
+  return root;
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw InputError(SourceLocation{path, 0, 0}, "cannot read: no such file");
+  if (fs::is_directory(status)) throw InputError(SourceLocation{path, 0, 0}, "cannot read: is a directory");
+  const auto bytes = fs::file_size(path, ec);
+  if (!ec && bytes > kMaxFileBytes)
+    throw InputError(SourceLocation{path, 0, 0}, "file too large (" + std::to_string(bytes) + " bytes, limit " +
+                                                     std::to_string(kMaxFileBytes) + ")");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot read: permission denied or unreadable");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_yaml_string(ss.str(), path);
+}
+
+}  // namespace demir

@@ -1,0 +1,117 @@
+// validate_staffing: the paper's Condition-1 checked before a run — a task whose slots no team
+// could fill would stay open forever, so it is refused with the numbers that show why.
+#include "error_list.hpp"
+
+#include <demir/config/run_config.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <sstream>
+
+namespace demir {
+
+namespace {
+
+std::string set_text(const std::vector<std::string>& caps) {
+  if (caps.empty()) return "no particular capability";
+  std::string s = "[";
+  for (std::size_t i = 0; i < caps.size(); ++i) s += (i ? ", " : "") + caps[i];
+  return s + "]";
+}
+
+std::string robots_text(const std::vector<const RobotSpec*>& robots) {
+  std::string s;
+  for (std::size_t i = 0; i < robots.size() && i < 8; ++i) s += (i ? ", " : "") + robots[i]->id;
+  if (robots.size() > 8) s += ", ...";
+  return s;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+std::string number(double x) {
+  std::ostringstream ss;
+  ss << x;
+  return ss.str();
+}
+
+// Kuhn's augmenting paths: how many slot places can be given distinct robots. Tasks have a
+// handful of places and teams tens of robots, so the simple algorithm is plenty.
+std::size_t max_assignment(const std::vector<std::vector<int>>& can_fill, std::size_t robots) {
+  std::vector<int> owner(robots, -1);
+  std::size_t matched = 0;
+  for (std::size_t place = 0; place < can_fill.size(); ++place) {
+    std::vector<char> seen(robots, 0);
+    std::function<bool(std::size_t)> augment = [&](std::size_t p) {
+      for (int r : can_fill[p]) {
+        if (seen[r]) continue;
+        seen[r] = 1;
+        if (owner[r] < 0 || augment(static_cast<std::size_t>(owner[r]))) {
+          owner[r] = static_cast<int>(p);
+          return true;
+        }
+      }
+      return false;
+    };
+    if (augment(place)) ++matched;
+  }
+  return matched;
+}
+
+}  // namespace
+
+void validate_staffing(const Mission& mission, const Team& team,
+                       const std::map<std::string, std::vector<std::string>>& extra_caps) {
+  detail::ErrorList errs;
+  for (const Task& task : mission.tasks()) {
+    std::vector<std::string> extra;
+    if (const auto it = extra_caps.find(task.type); it != extra_caps.end()) extra = it->second;
+    std::sort(extra.begin(), extra.end());
+    std::vector<std::vector<int>> places;  // one per robot the task needs: who can take it
+    bool slots_ok = true;
+    for (std::size_t si = 0; si < task.slots.size(); ++si) {
+      const Slot& slot = task.slots[si];
+      std::vector<std::string> need;
+      std::set_union(slot.capabilities.begin(), slot.capabilities.end(), extra.begin(), extra.end(),
+                     std::back_inserter(need));
+      std::vector<const RobotSpec*> capable, able;
+      std::vector<int> fill;
+      for (std::size_t r = 0; r < team.robots.size(); ++r) {
+        const RobotSpec& robot = team.robots[r];
+        if (!robot.has_all(need)) continue;
+        capable.push_back(&robot);
+        if (robot.capacity < task.reqcs) continue;
+        able.push_back(&robot);
+        fill.push_back(static_cast<int>(r));
+      }
+      const std::size_t count = static_cast<std::size_t>(slot.count);
+      const std::string slot_name = task.slots.size() > 1 ? " slot " + std::to_string(si + 1) : "";
+      const std::string head = "task '" + task.id + "'" + slot_name + " needs " + plural(count, "robot", "robots") +
+                               " with " + set_text(need);
+      if (capable.size() < count) {
+        errs.add(InputError(slot.where, head + ", but " +
+                                            (capable.empty() ? std::string("no robot of the team has them")
+                                                             : "only " + plural(capable.size(), "robot", "robots") +
+                                                                   " of the team " + (capable.size() == 1 ? "has" : "have") +
+                                                                   " them (" + robots_text(capable) + ")")));
+        slots_ok = false;
+      } else if (able.size() < count) {
+        errs.add(InputError(slot.where, head + " and capacity >= " + number(task.reqcs) + " (reqcs), but only " +
+                                            plural(able.size(), "robot", "robots") + " of the " +
+                                            std::to_string(capable.size()) + " with them " +
+                                            (able.size() == 1 ? "has" : "have") + " that capacity" +
+                                            (able.empty() ? "" : " (" + robots_text(able) + ")")));
+        slots_ok = false;
+      }
+      for (std::size_t k = 0; k < count; ++k) places.push_back(fill);
+    }
+    if (!slots_ok || task.slots.size() < 2) continue;
+    const std::size_t matched = max_assignment(places, team.robots.size());
+    if (matched < places.size())
+      errs.add(InputError(task.where, "task '" + task.id + "' needs " + std::to_string(places.size()) +
+                                          " robots in its slots together, but only " + std::to_string(matched) +
+                                          " distinct robots of the team can fill them (a robot fills at most one slot)"));
+  }
+  errs.throw_if_any();
+}
+
+}  // namespace demir

@@ -1,0 +1,2 @@
+team: [{id: r1}]
+mission: cycle.yaml

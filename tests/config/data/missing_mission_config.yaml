@@ -1,0 +1,2 @@
+team: [{id: r1}]
+mission: no_such_mission.yaml

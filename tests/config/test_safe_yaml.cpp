@@ -1,0 +1,137 @@
+// load_yaml_string / load_yaml_file: what every file demir reads goes through.
+#include "expect_errors.hpp"
+
+#include <demir/config/run_config.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+using demir::load_yaml_file;
+using demir::load_yaml_string;
+using demir::test::errors_of;
+using demir::test::has_error;
+
+// Nine levels of ten aliases each: 10^9 nodes once expanded, 100 lines of text.
+std::string billion_laughs() {
+  std::ostringstream y;
+  y << "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (char level = 'b'; level <= 'i'; ++level) {
+    const char prev = static_cast<char>(level - 1);
+    y << level << ": &" << level << " [";
+    for (int i = 0; i < 10; ++i) y << (i ? ", " : "") << "*" << prev;
+    y << "]\n";
+  }
+  return y.str();
+}
+
+TEST(SafeYaml, RefusesBillionLaughsBeforeBuildingANode) {
+  const std::string text = billion_laughs();
+  const auto errors = errors_of([&] { (void)load_yaml_string(text, "laughs.yaml"); });
+  ASSERT_EQ(errors.size(), 1u) << demir::test::listing(errors);
+  const auto& e = errors.front();
+  EXPECT_EQ(e.where().file, "laughs.yaml");
+  EXPECT_NE(e.message().find("alias expansion too large (more than 1000000 nodes"), std::string::npos) << e.what();
+  // Levels a..e expand to 111 111 nodes at most; level f (line 6) is the first to pass a million.
+  EXPECT_EQ(e.where().line, 6);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_GT(e.where().column, 0);
+  EXPECT_EQ(lines[5][static_cast<std::size_t>(e.where().column - 1)], '*') << "the column points at the alias";
+}
+
+TEST(SafeYaml, AcceptsModestAliasesAndSharesThem) {
+  const auto root = load_yaml_string("base: &b {mass: 0.5, size: [0.1, 0.1]}\nother: *b\n", "ok.yaml");
+  EXPECT_DOUBLE_EQ(root["other"]["mass"].as<double>(), 0.5);
+}
+
+TEST(SafeYaml, RefusesEmptyDocument) {
+  for (const char* text : {"", "# only a comment\n", "---\n"}) {
+    const auto errors = errors_of([&] { (void)load_yaml_string(text, "empty.yaml"); });
+    ASSERT_EQ(errors.size(), 1u) << "for: '" << text << "'";
+    EXPECT_EQ(std::string(errors[0].what()).rfind("empty.yaml: empty document; expected a mapping with", 0), 0u)
+        << errors[0].what();
+  }
+}
+
+TEST(SafeYaml, RefusesTextThatIsNotYaml) {
+  const auto errors = errors_of([] { (void)load_yaml_string("tasks:\n  - id: [a, b\n", "bad.yaml"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].where().file, "bad.yaml");
+  EXPECT_GT(errors[0].where().line, 0);
+  EXPECT_EQ(errors[0].message().rfind("not valid YAML: ", 0), 0u) << errors[0].what();
+  EXPECT_EQ(std::string(errors[0].what()).rfind("bad.yaml:" + std::to_string(errors[0].where().line) + ":", 0), 0u);
+}
+
+TEST(SafeYaml, NotYamlNamesTheParsersPlace) {
+  const auto errors = errors_of([] { (void)load_yaml_string("a: b: c\n", "q.yaml"); });
+  EXPECT_TRUE(has_error(errors, 1, 5, "not valid YAML: illegal map value"));
+}
+
+TEST(SafeYaml, RefusesRecursiveAlias) {
+  // yaml-cpp itself accepts this and builds a node that contains itself: any walk never ends.
+  const auto errors = errors_of([] { (void)load_yaml_string("a: &x [1, *x]\n", "loop.yaml"); });
+  EXPECT_TRUE(has_error(errors, 1, 11, "alias refers to a node that contains it (a recursive structure)"));
+}
+
+TEST(SafeYaml, RefusesTopLevelThatIsNotAMapping) {
+  auto errors = errors_of([] { (void)load_yaml_string("- a\n- b\n", "list.yaml"); });
+  EXPECT_TRUE(has_error(errors, 1, 1, "expected a mapping of keys at the top level, found a list"));
+  errors = errors_of([] { (void)load_yaml_string("just text\n", "scalar.yaml"); });
+  EXPECT_TRUE(has_error(errors, 1, 1, "expected a mapping of keys at the top level, found a scalar"));
+}
+
+TEST(SafeYaml, RefusesDuplicateKeys) {
+  const auto errors = errors_of([] { (void)load_yaml_string("seed: 1\nname: x\nseed: 2\n", "dup.yaml"); });
+  EXPECT_TRUE(has_error(errors, 3, 1, "duplicate key 'seed' (first at line 1, column 1)"));
+}
+
+TEST(SafeYaml, DuplicateKeysInNestedMapsAreFoundToo) {
+  const auto errors = errors_of([] { (void)load_yaml_string("a:\n  b: 1\n  c: {x: 1, x: 2}\n", "dup.yaml"); });
+  EXPECT_TRUE(has_error(errors, 3, 13, "duplicate key 'x'"));
+}
+
+TEST(SafeYaml, SameKeyInSiblingMapsIsFine) {
+  EXPECT_NO_THROW((void)load_yaml_string("a: {id: 1}\nb: {id: 1}\nc: [{id: 1}, {id: 2}]\n", "ok.yaml"));
+}
+
+TEST(SafeYaml, RefusesSeveralDocuments) {
+  const auto errors = errors_of([] { (void)load_yaml_string("a: 1\n---\nb: 2\n", "two.yaml"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message().find("more than one YAML document"), std::string::npos) << errors[0].what();
+  EXPECT_EQ(errors[0].where().line, 2);
+}
+
+TEST(SafeYaml, RefusesMissingFileAndDirectory) {
+  auto errors = errors_of([] { (void)load_yaml_file("/nonexistent/demir/mission.yaml"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_STREQ(errors[0].what(), "/nonexistent/demir/mission.yaml: cannot read: no such file");
+  const std::string dir = testing::TempDir();
+  errors = errors_of([&] { (void)load_yaml_file(dir); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message().find("is a directory"), std::string::npos);
+}
+
+TEST(SafeYaml, ReadsAFile) {
+  const auto path = std::filesystem::path(testing::TempDir()) / "demir_safe_yaml_ok.yaml";
+  {
+    std::ofstream out(path);
+    out << "name: x\n";
+  }
+  EXPECT_EQ(load_yaml_file(path.string())["name"].as<std::string>(), "x");
+  std::filesystem::remove(path);
+}
+
+TEST(SafeYaml, EmptyFileNamesTheFile) {
+  const auto path = std::filesystem::path(testing::TempDir()) / "demir_safe_yaml_empty.yaml";
+  { std::ofstream out(path); }
+  const auto errors = errors_of([&] { (void)load_yaml_file(path.string()); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(std::string(errors[0].what()).rfind(path.string() + ": empty document; expected a mapping with", 0), 0u);
+  std::filesystem::remove(path);
+}
+
+}  // namespace

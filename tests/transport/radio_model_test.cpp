@@ -142,6 +142,25 @@ TEST(Mailbox, ReleasesByTimeThenSenderThenSequence) {
   EXPECT_FALSE(box.next());
 }
 
+TEST(Mailbox, KeepsOrderAcrossPartialTakes) {
+  demir::comms::Mailbox box;
+  std::mt19937_64 rng(4);
+  std::vector<std::pair<double, std::string>> posted;
+  for (std::uint64_t i = 0; i < 300; ++i) {
+    const double at = static_cast<double>(rng() % 20);
+    const std::string from = rng() % 2 ? "x" : "y";
+    box.post("r", at, i, {from, "r", std::to_string(at) + from + std::to_string(1000 + i)});
+    posted.emplace_back(at, from + std::to_string(1000 + i));
+  }
+  std::vector<std::string> got;
+  for (double now = 0; now < 20; now += 3.5)
+    for (auto& m : box.take("r", now)) got.push_back(m.payload);
+  for (auto& m : box.take("r", 100)) got.push_back(m.payload);
+  std::sort(posted.begin(), posted.end());
+  ASSERT_EQ(got.size(), posted.size());
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], std::to_string(posted[i].first) + posted[i].second);
+}
+
 TEST(Frame, RoundTrips) {
   demir::comms::Frame f{demir::comms::FrameKind::delivery, 123456789012345ULL, 17.25, "robot-1", "", std::string("\0x\xff", 3)};
   const std::string bytes = demir::comms::encode(f);

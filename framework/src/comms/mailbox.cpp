@@ -4,9 +4,18 @@
 
 namespace demir::comms {
 
+bool Mailbox::before(const Entry& a, const Entry& b) {
+  if (a.at != b.at) return a.at < b.at;
+  if (const int c = a.message.from.compare(b.message.from); c != 0) return c < 0;
+  if (a.seq != b.seq) return a.seq < b.seq;
+  return a.arrival < b.arrival;
+}
+
 void Mailbox::post(const std::string& receiver, double at, std::uint64_t seq, Envelope message) {
   Box& box = boxes_[receiver];
   box.entries.push_back({at, seq, arrivals_++, std::move(message)});
+  const std::size_t n = box.entries.size();
+  if (box.sorted && n > 1 && before(box.entries[n - 1], box.entries[n - 2])) box.sorted = false;
   box.earliest = std::min(box.earliest, at);
   ++pending_;
 }
@@ -16,29 +25,18 @@ std::vector<Envelope> Mailbox::take(const std::string& robot, double now) {
   const auto it = boxes_.find(robot);
   if (it == boxes_.end() || it->second.earliest > now) return out;
   Box& box = it->second;
-  due_.clear();
-  std::size_t kept = 0;
-  double earliest = std::numeric_limits<double>::infinity();
-  for (auto& e : box.entries) {
-    if (e.at <= now) {
-      due_.push_back(std::move(e));
-    } else {
-      earliest = std::min(earliest, e.at);
-      if (&box.entries[kept] != &e) box.entries[kept] = std::move(e);
-      ++kept;
-    }
+  if (!box.sorted) {
+    std::sort(box.entries.begin(), box.entries.end(), before);
+    box.sorted = true;
   }
-  box.entries.resize(kept);
-  box.earliest = earliest;
-  std::sort(due_.begin(), due_.end(), [](const Entry& a, const Entry& b) {
-    if (a.at != b.at) return a.at < b.at;
-    if (const int c = a.message.from.compare(b.message.from); c != 0) return c < 0;
-    if (a.seq != b.seq) return a.seq < b.seq;
-    return a.arrival < b.arrival;
-  });
-  out.reserve(due_.size());
-  for (auto& e : due_) out.push_back(std::move(e.message));
-  pending_ -= out.size();
+  // Sorted by time first, so what is due is a prefix.
+  std::size_t due = 0;
+  while (due < box.entries.size() && box.entries[due].at <= now) ++due;
+  out.reserve(due);
+  for (std::size_t i = 0; i < due; ++i) out.push_back(std::move(box.entries[i].message));
+  box.entries.erase(box.entries.begin(), box.entries.begin() + static_cast<std::ptrdiff_t>(due));
+  box.earliest = box.entries.empty() ? std::numeric_limits<double>::infinity() : box.entries.front().at;
+  pending_ -= due;
   return out;
 }
 

@@ -32,11 +32,12 @@ class DEMIR_API Mailbox {
     Envelope message;
   };
   struct Box {
-    std::vector<Entry> entries;  // unsorted; sorted on the way out, when few are due
+    std::vector<Entry> entries;  // in release order when `sorted`; then the due ones are a prefix
+    bool sorted{true};           // messages usually arrive in order, so sorting is usually skipped
     double earliest{std::numeric_limits<double>::infinity()};
   };
+  static bool before(const Entry& a, const Entry& b);
   std::unordered_map<std::string, Box> boxes_;
-  std::vector<Entry> due_;
   std::uint64_t arrivals_{0};
   std::size_t pending_{0};
 };

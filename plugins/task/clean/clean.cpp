@@ -1,0 +1,177 @@
+// clean (Table I: Clean): cover a region — a zone id or {center, size} — boustrophedon-style at
+// `lane_width`, with the control library's CoverRegion. A coalition splits the region into equal
+// strips along y, one per member in coalition order; each member drives to the first lane of its
+// strip (in_place there) and sweeps it while the coalition is in place. Fails when stuck.
+#include <demir/control/cover_region.hpp>
+#include <demir/planning/region.hpp>
+#include <demir/planning/stuck_monitor.hpp>
+#include <demir/sdk/register.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace {
+
+using demir::Progress;
+
+struct Settings {
+  double stuck_time{10.0};
+  double lane_width{0.07};
+  double margin{0.05};
+  double speed{0.075};
+};
+
+int member_index(const demir::ExecutionContext& ctx, int& n) {
+  const auto& c = ctx.coalition();
+  n = std::max<int>(1, static_cast<int>(c.size()));
+  const auto me = std::find(c.begin(), c.end(), ctx.self());
+  return me == c.end() ? 0 : static_cast<int>(me - c.begin());
+}
+
+class CleanExecution final : public demir::TaskExecution {
+ public:
+  CleanExecution(const demir::Task& task, demir::ExecutionContext& ctx, const Settings& s)
+      : stuck_(s.stuck_time) {
+    const auto region = demir::planning::read_region(task.relinfo, "region", ctx.scenario());
+    const double lane = task.relinfo.number("lane_width", s.lane_width, "m");
+    int n = 1;
+    const int k = member_index(ctx, n);
+    share_ = demir::planning::strip(region, k, n);
+    demir::control::GoToPoseOptions o;
+    o.max_speed = ctx.spec().max_speed;
+    o.tolerance = 0.02;
+    // CoverRegion's own lanes, followed as a FollowPath so that progress can count them.
+    cover_.emplace(demir::control::CoverRegion::lanes(share_.center, share_.size, lane, s.margin), o);
+    demir::control::GoToPoseOptions a = o;
+    go_.emplace(cover_->waypoints().front(), std::nullopt, a);
+  }
+
+  Progress step(demir::ExecutionContext& ctx) override {
+    Progress p;
+    if (!ctx.spatial()) {
+      p.status = Progress::Status::achieved;
+      p.fraction = 1.0;
+      p.in_place = true;
+      return p;
+    }
+    const auto& st = ctx.state();
+    if (!in_place_) {
+      const auto cmd = go_->step(st);
+      if (go_->done()) {
+        in_place_ = true;
+      } else {
+        ctx.command(cmd);
+        if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
+          return failed(p, "stuck on the way to the region");
+        p.detail = "going to the region";
+        return p;
+      }
+    }
+    p.in_place = true;
+    if (!ctx.coalition_in_place()) {
+      ctx.command({});
+      p.detail = "waiting for the coalition";
+      return p;
+    }
+    const auto cmd = cover_->step(st);
+    ctx.command(cmd);
+    const auto total = cover_->waypoints().size();
+    p.fraction = total > 0 ? std::min(0.99, static_cast<double>(cover_->next_waypoint()) / static_cast<double>(total)) : 0.0;
+    if (cover_->done()) {
+      ctx.command({});
+      p.status = Progress::Status::achieved;
+      p.fraction = 1.0;
+      p.detail = "region covered";
+      return p;
+    }
+    if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt())) return failed(p, "stuck while cleaning");
+    p.detail = "cleaning";
+    return p;
+  }
+
+  [[nodiscard]] std::string save() const override {
+    std::ostringstream out;
+    out << "in_place=" << (in_place_ ? 1 : 0) << ";next_waypoint=" << cover_->next_waypoint();
+    return out.str();
+  }
+
+ private:
+  static Progress failed(Progress p, std::string why) {
+    p.status = Progress::Status::failed;
+    p.detail = std::move(why);
+    return p;
+  }
+
+  demir::planning::Region share_;
+  demir::planning::StuckMonitor stuck_;
+  std::optional<demir::control::FollowPath> cover_;
+  std::optional<demir::control::GoToPose> go_;
+  bool in_place_{false};
+};
+
+class Clean final : public demir::TaskType {
+ public:
+  explicit Clean(const demir::Params& params) {
+    params.allow({"stuck_time", "lane_width", "margin", "speed"});
+    s_.stuck_time = params.number("stuck_time", 10.0, "s");
+    s_.lane_width = params.number("lane_width", 0.07, "m");
+    s_.margin = params.number("margin", 0.05, "m");
+    s_.speed = params.number("speed", 0.075, "m/s");
+    if (!(s_.stuck_time > 0.0)) params.fail("stuck_time", "'stuck_time': must be > 0 s");
+    if (!(s_.lane_width > 0.0)) params.fail("lane_width", "'lane_width': must be > 0 m");
+    if (!(s_.speed > 0.0)) params.fail("speed", "'speed': must be > 0 m/s");
+  }
+
+  void validate(const demir::Task& task, const demir::Scenario& scenario) const override {
+    const auto& r = task.relinfo;
+    r.allow({"region", "lane_width"});
+    (void)demir::planning::read_region(r, "region", scenario);
+    if (r.has("lane_width") && !(r.number("lane_width", 0.0, "m") > 0.0)) r.fail("lane_width", "'lane_width': must be > 0 m");
+  }
+  [[nodiscard]] std::string default_cost_function() const override { return "time-to-cover"; }
+  [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
+    if (!w.spatial()) return std::nullopt;
+    const auto lanes = lanes_of(task, w, 0);
+    return lanes.front();
+  }
+  [[nodiscard]] std::optional<demir::Vec2> final_location(const demir::Task& task, const demir::WorldView& w) const override {
+    if (!w.spatial()) return std::nullopt;
+    return lanes_of(task, w, std::max(1, task.reqno()) - 1).back();
+  }
+  [[nodiscard]] double estimated_duration(const demir::Task& task, const demir::WorldView& w) const override {
+    if (!w.spatial()) return 0.0;
+    const auto region = demir::planning::read_region(task.relinfo, "region", w.scenario());
+    const auto share = demir::planning::strip(region, 0, std::max(1, task.reqno()));
+    return demir::planning::coverage_length(share, lane_width(task), s_.margin) / s_.speed;
+  }
+  [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task, demir::ExecutionContext& ctx) const override {
+    return std::make_unique<CleanExecution>(task, ctx, s_);
+  }
+
+ private:
+  [[nodiscard]] double lane_width(const demir::Task& task) const { return task.relinfo.number("lane_width", s_.lane_width, "m"); }
+  [[nodiscard]] std::vector<demir::Vec2> lanes_of(const demir::Task& task, const demir::WorldView& w, int k) const {
+    const auto region = demir::planning::read_region(task.relinfo, "region", w.scenario());
+    const auto share = demir::planning::strip(region, k, std::max(1, task.reqno()));
+    return demir::control::CoverRegion::lanes(share.center, share.size, lane_width(task), s_.margin);
+  }
+  Settings s_;
+};
+
+}  // namespace
+
+DEMIR_REGISTER_TASK_TYPE(Clean, "clean", "1.0.0",
+                         "Table I clean: cover a region boustrophedon-style at a lane width; a coalition splits it into strips",
+                         R"(task_types:
+  clean:
+    stuck_time: 10       # s; asked to move but not moving this long: failed (default 10)
+    lane_width: 0.07     # m; lane spacing when the task gives none (default 0.07, the robot's diameter)
+    margin: 0.05         # m; kept from the region's border (default 0.05)
+    speed: 0.075         # m/s; sweeping speed assumed by estimated_duration (default 0.075)
+# a task of this type:
+#   - id: clean_dock
+#     type: clean
+#     relinfo:
+#       region: dock     # a zone id, or {center: [x, y], size: [w, h]} in metres (required)
+#       lane_width: 0.07 # m, > 0; overrides the type's lane width (optional)
+)")

@@ -1,0 +1,1 @@
+demir_add_plugin(locate SOURCES locate.cpp)

@@ -1,0 +1,1 @@
+demir_add_plugin(pickup SOURCES pickup.cpp)

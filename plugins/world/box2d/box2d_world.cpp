@@ -45,7 +45,6 @@ class Box2dWorld final : public demir::WorldModel {
     object_index_.clear();
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     time_ = 0.0;
-    scenario_ = scenario;
     if (!(scenario.arena.x() > 0 && scenario.arena.y() > 0 && std::isfinite(scenario.arena.x()) && std::isfinite(scenario.arena.y())))
       throw demir::InputError("box2d: the arena must have a positive, finite size");
 
@@ -114,8 +113,25 @@ class Box2dWorld final : public demir::WorldModel {
     s.held = r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].def.id : "";
     s.proximity_angles.assign(RobotModel::kIrBearings.begin(), RobotModel::kIrBearings.end());
     s.proximity.reserve(RobotModel::kIrBearings.size());
-    // Sensors are read on demand: a tick that does not look costs nothing.
-    for (double a : RobotModel::kIrBearings) s.proximity.push_back(ray(r, s.pose, a));
+    // Sensors are read on demand: a tick that does not look costs nothing. One broad-phase query
+    // finds what lies within IR range; most robots see nothing and skip the eight rays.
+    struct Nearby final : b2QueryCallback {
+      const b2Body* self;
+      const b2Body* carried;
+      std::vector<b2Fixture*> found;
+      bool ReportFixture(b2Fixture* fx) override {
+        if (fx->GetBody() != self && fx->GetBody() != carried) found.push_back(fx);
+        return true;
+      }
+    } near;
+    near.self = r.body;
+    near.carried = r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].body : nullptr;
+    const float reach = f(r.spec.radius + model_.ir_range);
+    b2AABB box;
+    box.lowerBound = b2Vec2(p.x - reach, p.y - reach);
+    box.upperBound = b2Vec2(p.x + reach, p.y + reach);
+    world_->QueryAABB(&near, box);
+    for (double a : RobotModel::kIrBearings) s.proximity.push_back(near.found.empty() ? model_.ir_range : ray(near.found, r, s.pose, a));
     if (r.camera) {
       for (const auto& o : objects_) {
         if (!o.body || o.holder == static_cast<int>(&r - robots_.data())) continue;
@@ -220,8 +236,9 @@ class Box2dWorld final : public demir::WorldModel {
   }
 
   void add_object(const demir::WorldObject& def, const demir::Pose2& pose) {
-    Object o;
-    o.def = def;
+    // Copy-constructed, never assigned: yaml-cpp's Node assignment allocates shared state from
+    // this library's code, which would outlive it in the caller's Scenario after unloading.
+    Object o{def};
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
     bd.position.Set(f(pose.position.x()), f(pose.position.y()));
@@ -335,25 +352,21 @@ class Box2dWorld final : public demir::WorldModel {
     }
   }
 
-  // One IR sensor: distance from the rim to the nearest thing along its bearing, capped at range.
-  [[nodiscard]] double ray(const Robot& r, const demir::Pose2& pose, double bearing) const {
-    struct Closest final : b2RayCastCallback {
-      const b2Body* self;
-      const b2Body* carried;
-      float fraction{1.0f};
-      float ReportFixture(b2Fixture* fx, const b2Vec2&, const b2Vec2&, float frac) override {
-        if (fx->GetBody() == self || fx->GetBody() == carried) return -1.0f;
-        fraction = std::min(fraction, frac);
-        return frac;
-      }
-    } cb;
-    cb.self = r.body;
-    cb.carried = r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].body : nullptr;
+  // One IR sensor: distance from the rim to the nearest of `near` along its bearing, capped at range.
+  [[nodiscard]] double ray(const std::vector<b2Fixture*>& near, const Robot& r, const demir::Pose2& pose, double bearing) const {
     const double a = pose.heading + bearing;
     const demir::Vec2 d{std::cos(a), std::sin(a)};
     const demir::Vec2 p1 = pose.position + d * r.spec.radius, p2 = pose.position + d * (r.spec.radius + model_.ir_range);
-    world_->RayCast(&cb, b2Vec2(f(p1.x()), f(p1.y())), b2Vec2(f(p2.x()), f(p2.y())));
-    return static_cast<double>(cb.fraction) * model_.ir_range;
+    b2RayCastInput in;
+    in.p1 = b2Vec2(f(p1.x()), f(p1.y()));
+    in.p2 = b2Vec2(f(p2.x()), f(p2.y()));
+    in.maxFraction = 1.0f;
+    float best = 1.0f;
+    for (b2Fixture* fx : near) {
+      b2RayCastOutput out;
+      if (fx->RayCast(&out, in, 0)) best = std::min(best, out.fraction);
+    }
+    return static_cast<double>(best) * model_.ir_range;
   }
 
   RobotModel model_;
@@ -361,7 +374,6 @@ class Box2dWorld final : public demir::WorldModel {
   double contact_friction_{0.3}, clearance_{0.02};
   std::unique_ptr<b2World> world_;
   b2Body* ground_{nullptr};
-  demir::Scenario scenario_;
   double time_{0.0};
   std::vector<Robot> robots_;
   std::vector<Object> objects_;

@@ -272,8 +272,9 @@ class OdeWorld final : public demir::WorldModel {
   }
 
   void add_object(const demir::WorldObject& def, const demir::Pose2& pose) {
-    Object o;
-    o.def = def;
+    // Copy-constructed, never assigned: yaml-cpp's Node assignment allocates shared state from
+    // this library's code, which would outlive it in the caller's Scenario after unloading.
+    Object o{def};
     o.body = dBodyCreate(world_);
     dMass m;
     const bool round = demir::control::is_round(def);

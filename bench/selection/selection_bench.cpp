@@ -161,6 +161,44 @@ void BM_RepairAfterCompletion(benchmark::State& state) {
   }
 }
 
+// One repair after a robot failure: classes recomputed, tasks whose class changed re-flagged.
+// Robots other than self fail one by one; the team is restored (untimed) after 40.
+void BM_RepairAfterRobotFailure(benchmark::State& state) {
+  Bench& b = cached(static_cast<int>(state.range(0)));
+  BeliefSnapshot s = b.snapshot;
+  DptssSelector sel;
+  sel.rebuild(s);
+  int next = 0;
+  for (auto _ : state) {
+    if (next == 40) {
+      state.PauseTiming();
+      s = b.snapshot;
+      sel.rebuild(s);
+      next = 0;
+      state.ResumeTiming();
+    }
+    const int r = next < s.self ? next : next + 1;
+    ++next;
+    s.robots[static_cast<std::size_t>(r)].alive = false;
+    sel.on_robot_failed(s, r);
+    const Decision d = sel.decide(s);
+    benchmark::DoNotOptimize(d.task);
+  }
+}
+
+// One repair after self moved: every active task's cost re-queried, T_A re-sorted.
+void BM_RepairAfterCostsChanged(benchmark::State& state) {
+  Bench& b = cached(static_cast<int>(state.range(0)));
+  BeliefSnapshot s = b.snapshot;
+  DptssSelector sel;
+  sel.rebuild(s);
+  for (auto _ : state) {
+    sel.on_costs_changed(s);
+    const Decision d = sel.decide(s);
+    benchmark::DoNotOptimize(d.task);
+  }
+}
+
 // The repair loop's active_tasks() copy is part of the timed work above; this measures it alone
 // so it can be told apart from the repair itself.
 void BM_ActiveListCopy(benchmark::State& state) {
@@ -179,4 +217,6 @@ BENCHMARK(BM_KahnTopo)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(bench
 BENCHMARK(BM_DptssDecision)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DptssDecisionWithFullSchedule)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RepairAfterCompletion)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RepairAfterRobotFailure)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RepairAfterCostsChanged)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActiveListCopy)->Arg(10000)->Unit(benchmark::kMicrosecond);

@@ -105,6 +105,21 @@ TEST_F(PaperExample, Robot2) {
   EXPECT_EQ(d.task, B);
 }
 
+TEST_F(PaperExample, CriticalThresholdIsAnOption) {
+  // At 0.6, C (P_ct 1/2) is no longer critical for r1; B and E (1) still are. At 0.3 A and F
+  // (1/3) join L_C, after C.
+  const auto s = for_robot(1);
+  DptssOptions o;
+  o.critical_threshold = 0.6;
+  DptssSelector high(o);
+  high.rebuild(s);
+  EXPECT_EQ(high.critical_list(), (V{B, E}));
+  o.critical_threshold = 0.3;
+  DptssSelector low(o);
+  low.rebuild(s);
+  EXPECT_EQ(low.critical_list(), (V{B, E, C, A, F}));
+}
+
 TEST_F(PaperExample, UnachievableMissionSelectsNonCriticalActiveTask) {
   // reqcs: A 5, B 10, C 10, E 10. r1's critical tasks B, E, C need 30 > curcs 20: the mission is
   // believed unachievable, the reservation is dropped (R = curcs) and the cheapest active task,

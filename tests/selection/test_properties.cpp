@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace demir::selection {
@@ -204,7 +205,7 @@ void expect_same(const DptssSelector& repaired, const BeliefSnapshot& s) {
 }
 
 TEST(Properties, RepairEqualsRebuild) {
-  for (unsigned seed = 1; seed <= 60; ++seed) {
+  for (unsigned seed = 1; seed <= 100; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const auto w = make_world(seed, 10 + static_cast<int>(seed % 50), 3 + static_cast<int>(seed % 4));
     BeliefSnapshot& s = w->s;
@@ -215,7 +216,9 @@ TEST(Properties, RepairEqualsRebuild) {
     for (int step = 0; step < 40; ++step) {
       const int t = static_cast<int>(rng() % static_cast<unsigned>(n));
       auto& b = s.tasks[static_cast<std::size_t>(t)];
-      switch (rng() % 6) {
+      const unsigned event = rng() % 7;
+      SCOPED_TRACE("step " + std::to_string(step) + " event " + std::to_string(event) + " task " + std::to_string(t));
+      switch (event) {
         case 0:  // achieved (the usual event); achieved is final
         case 1:
           if (b.state() == TaskState::achieved || !preds_achieved(s, t)) continue;
@@ -250,6 +253,11 @@ TEST(Properties, RepairEqualsRebuild) {
         case 5:
           s.robots.push_back(robot("new" + std::to_string(step), some_caps(rng, 3)));
           sel.on_robot_added(s, static_cast<int>(s.robots.size()) - 1);
+          break;
+        case 6:  // self moved: its costs change (ties stay likely)
+          for (auto& c : w->costs.costs)
+            if (std::isfinite(c)) c = static_cast<double>(rng() % 8);
+          sel.on_costs_changed(s);
           break;
       }
       expect_same(sel, s);

@@ -228,24 +228,28 @@ void DptssSelector::on_task_changed(const BeliefSnapshot& s, int task) {
   State& st = *state_;
   const MissionGraph& g = *st.g;
   const double thr = options_.critical_threshold;
+  // Refreshes one task; when its achieved-ness changed, its successors' counts too.
+  const auto update = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    const bool was = st.flags[u] & kAchieved;
+    st.refresh(s, i, thr);
+    const bool is = st.flags[u] & kAchieved;
+    if (was == is) return;
+    for (std::uint32_t e = g.succ_off[u]; e < g.succ_off[u + 1]; ++e) {
+      const std::uint32_t v = g.succs[e];
+      st.unmet[v] += is ? -1 : 1;
+      st.refresh(s, static_cast<int>(v), thr);
+    }
+  };
   // Self's own commitment changes which task counts as "in execution by others".
   const int cur = s.current_task();
   if (cur != st.current) {
     const int old = st.current;
     st.current = cur;
-    if (old >= 0) st.refresh(s, old, thr);
-    if (cur >= 0) st.refresh(s, cur, thr);
+    if (old >= 0) update(old);
+    if (cur >= 0) update(cur);
   }
-  const auto u = static_cast<std::size_t>(task);
-  const bool was = st.flags[u] & kAchieved;
-  st.refresh(s, task, thr);
-  const bool is = st.flags[u] & kAchieved;
-  if (was == is) return;
-  for (std::uint32_t e = g.succ_off[u]; e < g.succ_off[u + 1]; ++e) {
-    const std::uint32_t v = g.succs[e];
-    st.unmet[v] += is ? -1 : 1;
-    st.refresh(s, static_cast<int>(v), thr);
-  }
+  update(task);
 }
 
 void DptssSelector::on_task_achieved(const BeliefSnapshot& s, int task) { on_task_changed(s, task); }

@@ -192,6 +192,7 @@ class ZmqRadio final : public demir::Transport {
  private:
   static constexpr std::size_t kCoalesce = 64 * 1024;  // bytes per ZeroMQ message, at most (but one frame)
   static constexpr std::uint64_t kSettleEvery = 64;    // messages on the wire before send() settles
+  static constexpr std::chrono::microseconds kSpin{50};  // of busy reading before settle() sleeps
 
   struct Pending {
     std::string bytes;        // frames back to back
@@ -360,7 +361,8 @@ class ZmqRadio final : public demir::Transport {
   void settle() {
     if (!open_) return;
     for (auto& [robot, l] : locals_) flush(l);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+    const auto start = std::chrono::steady_clock::now();
+    const auto deadline = start + std::chrono::duration<double>(timeout_);
     std::vector<zmq::message_t> parts;
     for (;;) {
       bool progressed = false;
@@ -391,7 +393,9 @@ class ZmqRadio final : public demir::Transport {
         }
         return;
       }
-      wait_readable();
+      // A frame is usually microseconds away: spin briefly rather than sleep in poll(), since on
+      // a busy machine every wake-up can cost a scheduler slice.
+      if (std::chrono::steady_clock::now() - start > kSpin) wait_readable();
     }
   }
 

@@ -259,6 +259,21 @@ void DptssSelector::on_reqno_changed(const BeliefSnapshot& s, int task) {
   on_task_changed(s, task);
 }
 
+void DptssSelector::retag_team(const BeliefSnapshot& s) {
+  State& st = *state_;
+  const std::vector<char> changed = st.classes.set_team(*st.g, s);
+  std::size_t touched = 0;
+  for (std::uint32_t i = 0; i < st.g->n; ++i) touched += changed[st.cls[i]] != 0;
+  // A team change usually moves P_ct for whole classes; past a few tasks, one-by-one sorted
+  // inserts cost more than rebuilding, which gives the same result by definition.
+  if (touched > st.g->n / 8 + 16) {
+    rebuild(s);
+    return;
+  }
+  for (std::uint32_t i = 0; i < st.g->n; ++i)
+    if (changed[st.cls[i]]) st.refresh(s, static_cast<int>(i), options_.critical_threshold);
+}
+
 void DptssSelector::on_robot_added(const BeliefSnapshot& s, int robot) {
   if (robot < 0 || static_cast<std::size_t>(robot) + 1 != s.robots.size())
     throw InputError("DptssSelector: an added robot must be the last of the snapshot's robots");
@@ -266,10 +281,7 @@ void DptssSelector::on_robot_added(const BeliefSnapshot& s, int robot) {
   if (s.mission == nullptr || !state_->g->describes(*s.mission) || s.tasks.size() != state_->g->n ||
       s.self < 0 || static_cast<std::size_t>(s.self) >= s.robots.size())
     throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
-  State& st = *state_;
-  const std::vector<char> changed = st.classes.set_team(*st.g, s);
-  for (std::uint32_t i = 0; i < st.g->n; ++i)
-    if (changed[st.cls[i]]) st.refresh(s, static_cast<int>(i), options_.critical_threshold);
+  retag_team(s);
 }
 
 void DptssSelector::on_robot_failed(const BeliefSnapshot& s, int robot) {
@@ -279,12 +291,8 @@ void DptssSelector::on_robot_failed(const BeliefSnapshot& s, int robot) {
     throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   if (robot < 0 || static_cast<std::size_t>(robot) >= s.robots.size())
     throw InputError("DptssSelector: robot index " + std::to_string(robot) + " out of range");
-  State& st = *state_;
-  // Only a change of the number of alive robots per profile matters: one pass over the classes,
-  // then the tasks whose class changed (all tasks are scanned, none recomputed needlessly).
-  const std::vector<char> changed = st.classes.set_team(*st.g, s);
-  for (std::uint32_t i = 0; i < st.g->n; ++i)
-    if (changed[st.cls[i]]) st.refresh(s, static_cast<int>(i), options_.critical_threshold);
+  // Only a change of the number of alive robots per profile matters (see retag_team).
+  retag_team(s);
 }
 
 void DptssSelector::on_costs_changed(const BeliefSnapshot& s) {

@@ -84,6 +84,7 @@ class DEMIR_API DptssSelector {
   struct State;  // opaque; public only so the implementation's helpers can name it
 
  private:
+  void retag_team(const BeliefSnapshot& s);
   DptssOptions options_;
   std::unique_ptr<State> state_;
 };

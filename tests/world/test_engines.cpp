@@ -6,6 +6,8 @@
 #include <demir/plugin/loader.hpp>
 
 #include <gtest/gtest.h>
+#include <fstream>
+#include <iterator>
 #include <yaml-cpp/yaml.h>
 
 namespace {
@@ -191,6 +193,19 @@ TEST_P(Engine, BadScenarioIsAnInputErrorWithTheObjectsLocation) {
   sc.objects[0].mass = 1.0;
   sc.objects.push_back(sc.objects[0]);
   EXPECT_THROW(w->setup(sc, demir::Team{}, 1), demir::InputError) << "duplicate id";
+}
+
+TEST_P(Engine, ReadmeShowsTheManifestYamlAndItsValuesAreAccepted) {
+  const auto& rec = loader_.find(demir::plugin::Kind::world_model, GetParam());
+  std::ifstream in(std::string(DEMIR_SOURCE_DIR) + "/plugins/world/" + GetParam() + "/README.md");
+  ASSERT_TRUE(in) << "no README.md for " << GetParam();
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(readme.find(rec.example_yaml), std::string::npos) << "README's YAML block differs from the manifest's";
+  const YAML::Node doc = YAML::Load(rec.example_yaml);
+  ASSERT_EQ(doc["world"]["id"].as<std::string>(), GetParam());
+  auto w = loader_.create<demir::WorldModel>(GetParam(), demir::Params(doc["world"]["params"], "example"));
+  w->setup(demir::Scenario{}, demir::Team{{robot("r", {{1, 1}, 0})}}, 1);
+  w->step(kDt);
 }
 
 INSTANTIATE_TEST_SUITE_P(Physics, Engine, ::testing::Values("box2d", "ode"),

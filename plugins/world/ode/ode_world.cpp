@@ -104,6 +104,7 @@ class OdeWorld final : public demir::WorldModel {
     dHashSpaceSetLevels(space_, -5, 1);  // cells from 3 cm to 2 m
     contacts_ = dJointGroupCreate(0);
     ray_ = dCreateRay(nullptr, model_.ir_range);
+    probe_ = dCreateSphere(nullptr, 0.1);
     tags_.clear();
     tags_.reserve(8 + scenario.obstacles.size() + scenario.objects.size() + team.robots.size());
     rand_seed_ = static_cast<unsigned long>(seed);
@@ -153,8 +154,10 @@ class OdeWorld final : public demir::WorldModel {
     s.held = r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].def.id : "";
     s.proximity_angles.assign(RobotModel::kIrBearings.begin(), RobotModel::kIrBearings.end());
     s.proximity.reserve(RobotModel::kIrBearings.size());
-    // Sensors are read on demand: a tick that does not look costs nothing.
-    for (double a : RobotModel::kIrBearings) s.proximity.push_back(ray(r, s.pose, a));
+    // Sensors are read on demand: a tick that does not look costs nothing. One space query with
+    // a disc of IR reach finds what is near; most robots see nothing and skip the eight rays.
+    const std::vector<dGeomID> near = nearby(r);
+    for (double a : RobotModel::kIrBearings) s.proximity.push_back(near.empty() ? model_.ir_range : ray(near, r, s.pose, a));
     if (r.camera) {
       for (const auto& o : objects_) {
         if (!o.body || o.holder == static_cast<int>(&r - robots_.data())) continue;
@@ -228,10 +231,12 @@ class OdeWorld final : public demir::WorldModel {
     robot_index_.clear();
     object_index_.clear();
     if (ray_) dGeomDestroy(ray_);
+    if (probe_) dGeomDestroy(probe_);
     if (contacts_) dJointGroupDestroy(contacts_);
     if (space_) dSpaceDestroy(space_);  // destroys the geoms it holds (cleanup mode on)
     if (world_) dWorldDestroy(world_);  // destroys bodies and joints
     ray_ = nullptr;
+    probe_ = nullptr;
     contacts_ = nullptr;
     space_ = nullptr;
     world_ = nullptr;
@@ -400,29 +405,36 @@ class OdeWorld final : public demir::WorldModel {
     r.held = -1;
   }
 
-  // One IR sensor: distance from the rim to the nearest thing along its bearing, capped at range.
-  [[nodiscard]] double ray(const Robot& r, const demir::Pose2& pose, double bearing) const {
+  // Geoms (other than the robot, what it carries and the floor) within IR reach of its rim.
+  [[nodiscard]] std::vector<dGeomID> nearby(const Robot& r) const {
+    const dReal* p = dBodyGetPosition(r.body);
+    dGeomSphereSetRadius(probe_, r.spec.radius + model_.ir_range);
+    dGeomSetPosition(probe_, p[0], p[1], p[2]);
+    struct Found {
+      dGeomID probe, self, carried, floor;
+      std::vector<dGeomID> geoms;
+    } found{probe_, r.geom, r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].geom : nullptr, floor_, {}};
+    dSpaceCollide2(probe_, reinterpret_cast<dGeomID>(space_), &found, [](void* data, dGeomID o1, dGeomID o2) {
+      auto* f = static_cast<Found*>(data);
+      const dGeomID other = o1 == f->probe ? o2 : o1;
+      if (other != f->self && other != f->carried && other != f->floor) f->geoms.push_back(other);
+    });
+    return found.geoms;
+  }
+
+  // One IR sensor: distance from the rim to the nearest of `near` along its bearing, capped at range.
+  [[nodiscard]] double ray(const std::vector<dGeomID>& near, const Robot& r, const demir::Pose2& pose, double bearing) const {
     const double a = pose.heading + bearing;
     const double dx = std::cos(a), dy = std::sin(a);
     const double z = dBodyGetPosition(r.body)[2];
     dGeomRaySet(ray_, pose.position.x() + dx * r.spec.radius, pose.position.y() + dy * r.spec.radius, z, dx, dy, 0);
     dGeomRaySetLength(ray_, model_.ir_range);
-    return ray_hits(r, r.held >= 0 ? objects_[static_cast<std::size_t>(r.held)].geom : nullptr);
-  }
-
-  [[nodiscard]] double ray_hits(const Robot& r, dGeomID carried) const {
-    struct Hit {
-      dGeomID ray, self, carried;
-      double best;
-    } hit{ray_, r.geom, carried, model_.ir_range};
-    dSpaceCollide2(ray_, reinterpret_cast<dGeomID>(space_), &hit, [](void* data, dGeomID o1, dGeomID o2) {
-      auto* h = static_cast<Hit*>(data);
-      const dGeomID other = o1 == h->ray ? o2 : o1;
-      if (other == h->self || other == h->carried) return;
+    double best = model_.ir_range;
+    for (dGeomID g : near) {
       dContactGeom c;
-      if (dCollide(h->ray, other, 1, &c, sizeof(c)) > 0) h->best = std::min(h->best, static_cast<double>(c.depth));
-    });
-    return hit.best;
+      if (dCollide(ray_, g, 1, &c, sizeof(c)) > 0) best = std::min(best, static_cast<double>(c.depth));
+    }
+    return best;
   }
 
   RobotModel model_;
@@ -433,6 +445,7 @@ class OdeWorld final : public demir::WorldModel {
   dJointGroupID contacts_{nullptr};
   dGeomID floor_{nullptr};
   dGeomID ray_{nullptr};
+  dGeomID probe_{nullptr};  // sphere of IR reach, outside the space
   unsigned long rand_seed_{0};
   double time_{0.0};
   std::vector<GeomTag> tags_;

@@ -95,5 +95,48 @@ TEST(Snapshot, InconsistentSnapshotsAreInputErrors) {
   EXPECT_THROW((void)DptssSelector().decide(s), InputError);
 }
 
+TEST(Snapshot, InitialTakesReqnoFromTheMissionAndCapacityFromTheTeam) {
+  Mission m;
+  m.add(task("T", {slot({"a"}, 2), slot({"b"}, 1)}));
+  m.index();
+  Team team;
+  RobotSpec r0, r1;
+  r0.id = "r0";
+  r0.capabilities = {"a"};
+  r0.capacity = 12;
+  r1.id = "r1";
+  r1.capabilities = {"a", "b"};
+  team.robots = {r0, r1};
+  TableCosts costs;
+  costs.costs = {1};
+  const auto s = BeliefSnapshot::initial(m, team, 0, costs);
+  EXPECT_NO_THROW(s.validate());
+  EXPECT_EQ(s.tasks.at(0).reqno, 3);
+  EXPECT_EQ(s.tasks.at(0).state(), TaskState::open);
+  EXPECT_DOUBLE_EQ(s.curcs, 12);
+  EXPECT_EQ(s.robots.at(1).capabilities, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(s.current_task(), -1);
+  EXPECT_GT(memory_bytes(s), sizeof(BeliefSnapshot));
+}
+
+TEST(Snapshot, AThrowingRebuildLeavesNoHalfBuiltSelector) {
+  Mission m;
+  m.add(task("T", {slot({})}));
+  m.index();
+  TableCosts costs;
+  costs.costs = {1};
+  auto s = snapshot(m, {robot("r0", {})}, 0, costs);
+  DptssSelector sel;
+  sel.rebuild(s);
+  EXPECT_EQ(sel.decide(s).task, 0);
+  costs.costs = {-1};  // a broken cost function
+  EXPECT_THROW(sel.rebuild(s), InputError);
+  EXPECT_THROW((void)sel.decide(s), InputError);
+  EXPECT_THROW(sel.on_task_changed(s, 0), InputError);
+  costs.costs = {1};
+  sel.rebuild(s);
+  EXPECT_EQ(sel.decide(s).task, 0);
+}
+
 }  // namespace
 }  // namespace demir::selection

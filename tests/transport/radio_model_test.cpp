@@ -8,6 +8,7 @@
 
 #include <map>
 #include <random>
+#include <set>
 
 namespace {
 
@@ -16,13 +17,16 @@ using demir::comms::RadioParams;
 
 class Env final : public demir::TransportEnvironment {
  public:
+  // Robots not placed stand at the origin; those in `off` are off the air.
   [[nodiscard]] std::optional<demir::Vec2> position(const std::string& r) const override {
+    if (off.count(r)) return std::nullopt;
     const auto it = pos.find(r);
-    if (it == pos.end()) return std::nullopt;
+    if (it == pos.end()) return demir::Vec2(0, 0);
     return it->second;
   }
   [[nodiscard]] double now() const override { return 0.0; }
   std::map<std::string, demir::Vec2> pos;
+  std::set<std::string> off;
 };
 
 RadioParams parse(const std::string& yaml) { return RadioParams::read(demir::Params(YAML::Load(yaml), "<test>")); }
@@ -55,6 +59,19 @@ TEST(RadioModel, LossRisesWithDistance) {
   }
   EXPECT_NEAR(near / 5000.0, 1.0 - 0.08, 0.02);
   EXPECT_NEAR(far / 5000.0, 1.0 - 0.72, 0.02);
+}
+
+TEST(RadioModel, RobotsWithoutPositionAreOffTheAir) {
+  RadioModel m(parse("{}"), 1);
+  Env env;
+  env.off = {"dead"};
+  const auto o = m.transmit("a", 0, 0.0, 1, {"b", "dead"}, env);
+  ASSERT_EQ(o.deliveries.size(), 1u);
+  EXPECT_EQ(o.deliveries[0].receiver, "b");
+  EXPECT_EQ(o.dropped, 1u);
+  const auto silent = m.transmit("dead", 0, 0.0, 1, {"a", "b"}, env);
+  EXPECT_TRUE(silent.deliveries.empty());
+  EXPECT_EQ(silent.dropped, 2u);
 }
 
 TEST(RadioModel, BandwidthQueuesMessagesOnAir) {

@@ -18,7 +18,7 @@ class Env final : public demir::TransportEnvironment {
  public:
   [[nodiscard]] std::optional<demir::Vec2> position(const std::string& r) const override {
     const auto it = pos.find(r);
-    if (it == pos.end()) return std::nullopt;
+    if (it == pos.end()) return demir::Vec2(0, 0);  // not placed: at the origin
     return it->second;
   }
   [[nodiscard]] double now() const override { return t; }
@@ -159,6 +159,17 @@ TEST(ZmqRadio, BandwidthDelaysOverTheWire) {
   EXPECT_EQ(t->next_delivery(), std::optional<double>(1.0));
   env.t = 1.0;
   EXPECT_EQ(t->receive("b").size(), 1u);
+}
+
+TEST(ZmqRadio, LossRisesTowardsTheEdgeOfRange) {
+  demir::PluginLoader loader;
+  Env env;
+  env.pos = {{"a", {0, 0}}, {"near", {10, 0}}, {"edge", {95, 0}}};
+  auto t = make(loader, "{range: 100, loss: 0.0, loss_at_range: 1.0}");
+  t->open({"a", "near", "edge"}, {"a", "near", "edge"}, env, 3);
+  for (int i = 0; i < 2000; ++i) t->send({"a", "", "x"});
+  EXPECT_NEAR(t->receive("near").size() / 2000.0, 0.90, 0.03);
+  EXPECT_NEAR(t->receive("edge").size() / 2000.0, 0.05, 0.02);
 }
 
 TEST(ZmqRadio, DeterministicOverTcpWithJitterLossDuplication) {

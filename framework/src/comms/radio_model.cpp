@@ -62,11 +62,20 @@ Outcome RadioModel::transmit(const std::string& sender, std::uint64_t seq, doubl
     on_air = s.busy_until;
   }
 
+  // A robot without a position is off the air (failed, or not in the world): nothing it sends
+  // leaves, nothing reaches it.
   const auto from = env.position(sender);
+  if (!from) {
+    out.dropped = receivers.size();
+    return out;
+  }
   for (const std::string& r : receivers) {
-    double d = 0.0;
-    // A robot without a position (e.g. not spawned) is not range-limited: the radio cannot tell.
-    if (const auto to = env.position(r); from && to) d = distance(*from, *to);
+    const auto to = env.position(r);
+    if (!to) {
+      ++out.dropped;
+      continue;
+    }
+    const double d = distance(*from, *to);
     if (params_.range > 0.0 && d > params_.range) {
       ++out.dropped;
       continue;

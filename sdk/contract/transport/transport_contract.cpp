@@ -180,6 +180,27 @@ TEST_F(TransportContract, RangeCutsOff) {
   EXPECT_EQ(recv("c").size(), 1u);
 }
 
+TEST_F(TransportContract, RobotWithoutPositionIsOffTheAir) {
+  MAKE_OR_SKIP("{}");
+  env_.pos.erase("c");  // e.g. failed: the world no longer places it
+  transport_->send({"a", "", "anyone?"});
+  transport_->send({"c", "a", "from the grave"});
+  EXPECT_EQ(recv("b").size(), 1u);
+  EXPECT_TRUE(recv("c").empty());
+  EXPECT_TRUE(recv("a").empty());
+  EXPECT_EQ(transport_->stats().dropped, 2u);
+}
+
+TEST_F(TransportContract, DuplicationDeliversTwice) {
+  MAKE_OR_SKIP("{duplicate: 1.0}", {"duplicate"});
+  transport_->send({"a", "b", "echo"});
+  const auto got = recv("b");
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].payload, "echo");
+  EXPECT_EQ(got[1].payload, "echo");
+  EXPECT_EQ(transport_->stats().delivered, 2u);
+}
+
 TEST_F(TransportContract, LatencyIsApplied) {
   MAKE_OR_SKIP("{latency: 0.5}", {"latency"});
   env_.t = 1.0;

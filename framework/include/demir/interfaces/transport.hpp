@@ -28,6 +28,8 @@ struct TransportStats {
 };
 
 // What the transport may ask of the world: positions for range and loss, and the clock.
+// A robot without a position (nullopt: failed, or not in the world) is off the air: the radio
+// model drops every copy to or from it.
 class TransportEnvironment {
  public:
   virtual ~TransportEnvironment() = default;

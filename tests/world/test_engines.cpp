@@ -208,6 +208,39 @@ TEST_P(Engine, ReadmeShowsTheManifestYamlAndItsValuesAreAccepted) {
   w->step(kDt);
 }
 
+TEST_P(Engine, TwoWorldsSteppedInterleavedReplayAWorldSteppedAlone) {
+  // ODE's solver RNG is process-global; each world must keep its own stream.
+  demir::Team team;
+  for (int i = 0; i < 20; ++i) {
+    demir::RobotSpec r;
+    r.id = "r" + std::to_string(i);
+    team.robots.push_back(r);
+  }
+  auto run = [&](demir::WorldModel& w, int k) {
+    for (std::size_t i = 0; i < team.robots.size(); ++i) {
+      demir::RobotCommand c;
+      c.linear = 0.075;
+      c.angular = std::sin(0.1 * k + static_cast<double>(i));
+      w.command(team.robots[i].id, c);
+    }
+    w.step(kDt);
+  };
+  auto alone = make(), a = make(), b = make();
+  alone->setup(demir::Scenario{}, team, 5);
+  a->setup(demir::Scenario{}, team, 5);
+  b->setup(demir::Scenario{}, team, 9);
+  for (int k = 0; k < 300; ++k) {
+    run(*alone, k);
+    run(*a, k);
+    run(*b, k);
+    run(*b, k);
+  }
+  for (const auto& r : team.robots) {
+    EXPECT_EQ(alone->robot(r.id).pose.position, a->robot(r.id).pose.position) << r.id;
+    EXPECT_EQ(alone->robot(r.id).pose.heading, a->robot(r.id).pose.heading) << r.id;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Physics, Engine, ::testing::Values("box2d", "ode"),
                          [](const auto& info) { return info.param; });
 

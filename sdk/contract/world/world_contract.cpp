@@ -275,10 +275,11 @@ TEST_F(WorldContract, SameSeedSameTrajectories) {
       for (std::size_t i = 0; i < team.robots.size(); ++i)
         w->command(team.robots[i].id, drive(0.075, std::sin(0.05 * k + static_cast<double>(i))));
       w->step(kDt);
-    }
-    for (const auto& r : team.robots) {
-      const auto p = w->robot(r.id).pose;
-      out.insert(out.end(), {p.position.x(), p.position.y(), p.heading});
+      if (k % 10 != 9) continue;  // the trajectory, sampled every 0.1 s
+      for (const auto& r : team.robots) {
+        const auto p = w->robot(r.id).pose;
+        out.insert(out.end(), {p.position.x(), p.position.y(), p.heading});
+      }
     }
     for (const auto& o : sc.objects) {
       const auto p = w->object_pose(o.id);
@@ -288,7 +289,9 @@ TEST_F(WorldContract, SameSeedSameTrajectories) {
   };
   const auto a = trace(7), b = trace(7), c = trace(8);
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "value " << i << " differs between two runs";
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ += a[i] != b[i];  // bitwise: == on doubles
+  EXPECT_EQ(differ, 0u) << "of " << a.size() << " trajectory values, these differ between two runs";
   EXPECT_NE(a, c) << "a different seed should place things differently";
 }
 

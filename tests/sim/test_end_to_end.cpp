@@ -1,6 +1,8 @@
 // Whole runs through demir::sim::run with the real plugins, checked with the invariant checker.
 #include "sim_fixture.hpp"
 
+#include <demir/psplib/conversion.hpp>
+
 #include <nlohmann/json.hpp>
 
 using namespace demir;
@@ -115,6 +117,31 @@ TEST(EndToEnd, BadFailureInjectionIsAnInputError) {
   sim::RunOptions opt;
   opt.failures = {{"nobody", 3.0}};
   EXPECT_THROW(sim::run(warmup(), opt, sim_loader()), InputErrors);
+}
+
+TEST(EndToEnd, LossyDelayedDuplicatingNetworkStillAchievesTheMission) {
+  // 100 ms latency, 10 % loss, 5 % duplicates: auctions need a deadline, lost messages are
+  // repaired by retransmission and heartbeats.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    auto cfg = warmup();
+    cfg.seed = seed;
+    cfg.agent.auction_deadline = 0.5;
+    cfg.transport.params = Params(YAML::Load("{latency: 0.1, loss: 0.1, duplicate: 0.05}"), "test");
+    const auto r = run_checked(cfg, {}, "lossy_" + std::to_string(seed), 5.0);
+    EXPECT_TRUE(r.achieved) << "seed " << seed << ": " << r.reason;
+    EXPECT_GT(r.transport.dropped, 0u) << "seed " << seed;
+  }
+}
+
+TEST(EndToEnd, PsplibJ30InstanceIsAchieved) {
+  const auto instance = psplib::parse_psplib_file(DEMIR_SOURCE_DIR "/tests/psplib/data/j301_1.sm");
+  const auto yaml = psplib::run_config_yaml(instance);
+  const auto cfg = parse_run_config(Params(load_yaml_string(yaml, "j301_1.yaml"), "j301_1.yaml"));
+  const auto r = run_checked(cfg, {}, "psplib_j301_1");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  EXPECT_EQ(r.tasks_achieved, 30u);
+  // No schedule can beat the instance's optimum makespan (43 periods of 1 s).
+  EXPECT_GE(r.completion_time, 43.0 - 1e-9);
 }
 
 }  // namespace

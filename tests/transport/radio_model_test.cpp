@@ -35,6 +35,7 @@ TEST(RadioParams, RefusesBadValuesWithTheKey) {
   EXPECT_THROW(parse("{loss: 1.5}"), demir::InputError);
   EXPECT_THROW(parse("{latency: -1}"), demir::InputError);
   EXPECT_THROW(parse("{loss_at_range: 0.5}"), demir::InputError);  // no range to scale with
+  EXPECT_NO_THROW(parse("{loss: 0.1, loss_at_range: 0.1}"));         // same as loss: harmless
   EXPECT_THROW(parse("{max_payload: 0}"), demir::InputError);
   try {
     parse("{duplicate: 2}");

@@ -22,7 +22,9 @@ RadioParams RadioParams::read(const Params& p) {
   r.loss = probability(p, "loss", r.loss);
   if (p.has("loss_at_range")) {
     r.loss_at_range = probability(p, "loss_at_range", 0.0);
-    if (r.range <= 0.0) p.fail("loss_at_range", "'loss_at_range' needs a finite 'range' (m) to scale with distance");
+    // Equal to `loss` it changes nothing, so the example block (all defaults) stays valid.
+    if (r.range <= 0.0 && r.loss_at_range != r.loss)
+      p.fail("loss_at_range", "'loss_at_range' needs a finite 'range' (m) to scale with distance");
   }
   r.latency = p.number("latency", r.latency, "s");
   r.jitter = p.number("jitter", r.jitter, "s");

@@ -72,6 +72,22 @@ class TransportContract : public ::testing::Test {
     }                                                                  \
   } while (0)
 
+TEST_F(TransportContract, ExampleYamlIsAccepted) {
+  // The manifest's example (what `demir plugins describe` prints and the README shows) must be a
+  // valid configuration of the plugin itself.
+  const auto& rec = loader_->find(demir::plugin::Kind::transport, PluginUnderTest::get().id);
+  const YAML::Node example = YAML::Load(rec.example_yaml);
+  ASSERT_TRUE(example["transport"]) << rec.example_yaml;
+  EXPECT_EQ(example["transport"]["id"].as<std::string>(), PluginUnderTest::get().id);
+  const demir::Params params(example["transport"]["params"], "<example_yaml>");
+  std::shared_ptr<Transport> t;
+  ASSERT_NO_THROW(t = loader_->create<Transport>(PluginUnderTest::get().id, params));
+  t->open({"a", "b"}, {"a", "b"}, env_, 1);
+  t->send({"a", "b", "defaults work"});
+  EXPECT_EQ(t->receive("b").size(), 1u);
+  t->close();
+}
+
 TEST_F(TransportContract, UnicastReachesOnlyItsReceiver) {
   MAKE_OR_SKIP("{}");
   transport_->send({"a", "b", "hello"});

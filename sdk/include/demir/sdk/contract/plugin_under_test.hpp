@@ -1,6 +1,6 @@
 #pragma once
 // Shared by every contract suite: which plugin the suite runs against. A suite's main() reads
-//   <suite> --plugin ID [--plugin-dir DIR]... [gtest flags]
+//   <suite> --plugin ID [--plugin-dir DIR]... [--fixture FILE] [gtest flags]
 // so one program is registered with CTest once per plugin (the gz-physics pattern), and an
 // outside author runs the installed suite against their own plugin the same way.
 #include <demir/plugin/loader.hpp>
@@ -19,6 +19,7 @@ namespace demir::contract {
 struct PluginUnderTest {
   std::string id;
   std::vector<std::filesystem::path> dirs;  // searched before the default path
+  std::string fixture;  // suites that need what only the author knows (a task's relinfo) read it from here
 
   static PluginUnderTest& get() {
     static PluginUnderTest p;
@@ -40,13 +41,15 @@ inline bool parse_contract_args(int& argc, char** argv, const char* suite) {
       p.id = argv[++i];
     } else if (std::strcmp(argv[i], "--plugin-dir") == 0 && i + 1 < argc) {
       p.dirs.emplace_back(argv[++i]);
+    } else if (std::strcmp(argv[i], "--fixture") == 0 && i + 1 < argc) {
+      p.fixture = argv[++i];
     } else {
       argv[out++] = argv[i];
     }
   }
   argc = out;
   if (p.id.empty()) {
-    std::cerr << "usage: " << suite << " --plugin ID [--plugin-dir DIR]... [gtest options]\n";
+    std::cerr << "usage: " << suite << " --plugin ID [--plugin-dir DIR]... [--fixture FILE] [gtest options]\n";
     return false;
   }
   return true;

@@ -6,7 +6,7 @@ demir_add_plugin(test_config_probe_cost SOURCES probe_cost_function.cpp OUTPUT_D
 
 add_executable(test_config
   test_safe_yaml.cpp test_mission_file.cpp test_run_config.cpp test_staffing.cpp test_plugin_validation.cpp
-  test_shipped_files.cpp)
+  test_shipped_files.cpp test_mangled_input.cpp)
 target_link_libraries(test_config PRIVATE demir::demir GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE
   DEMIR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

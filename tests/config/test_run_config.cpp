@@ -143,6 +143,8 @@ TEST(RunConfig, MissingRequiredFields) {
   EXPECT_TRUE(has_error(errors, 4, 8, "missing required field 'id'"));
   errors = config_errors(kMission + "team: []\n");
   EXPECT_TRUE(has_error(errors, 3, 7, "'team': expected at least one robot"));
+  errors = config_errors(kMission + "team: [{id: r1}]\ncost_functions: {work: }\n");
+  EXPECT_TRUE(has_error(errors, 4, 24, "'cost_functions.work': expected a plugin id or {id, params}"));
   errors = config_errors(kMission + "team: {generate: {prefix: r}}\n");
   EXPECT_TRUE(has_error(errors, 3, 18, "missing required field 'count'"));
 }

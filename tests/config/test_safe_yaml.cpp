@@ -98,6 +98,15 @@ TEST(SafeYaml, SameKeyInSiblingMapsIsFine) {
   EXPECT_NO_THROW((void)load_yaml_string("a: {id: 1}\nb: {id: 1}\nc: [{id: 1}, {id: 2}]\n", "ok.yaml"));
 }
 
+TEST(SafeYaml, RefusesKeysThatAreNotPlainNames) {
+  auto errors = errors_of([] { (void)load_yaml_string("tasks: []\n? [a, b]\n: 1\n", "k.yaml"); });
+  EXPECT_TRUE(has_error(errors, 2, 3, "a mapping key must be a plain name"));
+  errors = errors_of([] { (void)load_yaml_string("a: {~: 1}\n", "k.yaml"); });
+  EXPECT_TRUE(has_error(errors, 1, 5, "a mapping key must be a plain name"));
+  errors = errors_of([] { (void)load_yaml_string("k: &k name\nm: {*k : 1}\n", "k.yaml"); });
+  EXPECT_TRUE(has_error(errors, 2, 5, "a mapping key must be a plain name"));
+}
+
 TEST(SafeYaml, RefusesSeveralDocuments) {
   const auto errors = errors_of([] { (void)load_yaml_string("a: 1\n---\nb: 2\n", "two.yaml"); });
   ASSERT_EQ(errors.size(), 1u);

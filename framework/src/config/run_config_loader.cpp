@@ -234,7 +234,10 @@ RunConfig parse_run_config(const Params& root) {
     if (cf.empty()) return;
     if (!cf.is_map()) cf.fail(std::string("'cost_functions': expected a mapping {task type: cost function}, found ") + detail::kind_of(cf));
     for (const auto& type : cf.keys())
-      errs.attempt([&] { c.cost_functions[type] = read_choice(cf, type, {}, errs); });
+      errs.attempt([&] {
+        if (cf.child(type).empty()) cf.fail(type, "'cost_functions." + type + "': expected a plugin id or {id, params}");
+        c.cost_functions[type] = read_choice(cf, type, {}, errs);
+      });
   });
   errs.attempt([&] {
     const Params tt = root.child("task_types");

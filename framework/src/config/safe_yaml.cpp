@@ -3,7 +3,7 @@
 // over it (validation, dump, a plugin iterating a list) visits every expansion. We therefore
 // replay the parser's events first, counting the size the document would have with every alias
 // expanded, and refuse it before a node is built. The same pass refuses duplicate keys (yaml-cpp
-// keeps both and silently reads the first) and recursive aliases.
+// keeps both and silently reads the first), keys that are not plain names, and recursive aliases.
 #include <demir/config/run_config.hpp>
 
 #include <yaml-cpp/eventhandler.h>
@@ -75,7 +75,10 @@ class ExpansionGuard final : public YAML::EventHandler {
   void child(const YAML::Mark& mark, const std::string* scalar) {
     if (stack_.empty() || !stack_.back().map) return;
     Frame& f = stack_.back();
-    if (f.expect_key && scalar) {
+    // Readers look keys up by name; a list, mapping, alias or null as a key has none.
+    if (f.expect_key && !scalar)
+      throw InputError(at(file_, mark), "a mapping key must be a plain name, not a list, mapping, alias or null");
+    if (f.expect_key) {
       const auto [it, fresh] = f.keys.emplace(*scalar, mark);
       if (!fresh)
         throw InputError(at(file_, mark), "duplicate key '" + *scalar + "' (first at line " +

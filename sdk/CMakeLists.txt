@@ -2,6 +2,7 @@
 # (through demir::demir), demir_add_plugin(), and the contract suites every plugin must pass.
 add_library(demir_sdk INTERFACE)
 add_library(demir::sdk ALIAS demir_sdk)
+set_target_properties(demir_sdk PROPERTIES EXPORT_NAME sdk)  # demir::sdk in the installed package too
 target_include_directories(demir_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

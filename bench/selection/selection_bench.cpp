@@ -138,25 +138,26 @@ void BM_DptssDecisionWithFullSchedule(benchmark::State& state) {
 }
 
 // One repair: the top active task is achieved (by another robot), on_task_achieved, decide.
-// The snapshot is restored and the selector rebuilt (untimed) when the active tasks run out.
+// The next task to achieve is the head of the previous decision's S_R. The snapshot is restored
+// and the selector rebuilt (untimed) when no active task is left.
 void BM_RepairAfterCompletion(benchmark::State& state) {
   Bench& b = cached(static_cast<int>(state.range(0)));
   BeliefSnapshot s = b.snapshot;
   DptssSelector sel;
   sel.rebuild(s);
+  Decision d = sel.decide(s);
   for (auto _ : state) {
-    std::vector<int> top = sel.active_tasks();
-    if (top.empty()) {
+    if (d.rough_schedule.empty()) {
       state.PauseTiming();
       s = b.snapshot;
       sel.rebuild(s);
-      top = sel.active_tasks();
+      d = sel.decide(s);
       state.ResumeTiming();
     }
-    const int t = top.front();
+    const int t = d.rough_schedule.front();
     s.tasks[static_cast<std::size_t>(t)].precinfo.state = TaskState::achieved;
     sel.on_task_achieved(s, t);
-    const Decision d = sel.decide(s);
+    d = sel.decide(s);
     benchmark::DoNotOptimize(d.task);
   }
 }
@@ -199,18 +200,6 @@ void BM_RepairAfterCostsChanged(benchmark::State& state) {
   }
 }
 
-// The repair loop's active_tasks() copy is part of the timed work above; this measures it alone
-// so it can be told apart from the repair itself.
-void BM_ActiveListCopy(benchmark::State& state) {
-  const Bench& b = cached(static_cast<int>(state.range(0)));
-  DptssSelector sel;
-  sel.rebuild(b.snapshot);
-  for (auto _ : state) {
-    const std::vector<int> a = sel.active_tasks();
-    benchmark::DoNotOptimize(a.data());
-  }
-}
-
 }  // namespace
 
 BENCHMARK(BM_KahnTopo)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
@@ -219,4 +208,3 @@ BENCHMARK(BM_DptssDecisionWithFullSchedule)->Arg(100)->Arg(1000)->Arg(10000)->Ar
 BENCHMARK(BM_RepairAfterCompletion)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RepairAfterRobotFailure)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RepairAfterCostsChanged)->Arg(10000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActiveListCopy)->Arg(10000)->Unit(benchmark::kMicrosecond);

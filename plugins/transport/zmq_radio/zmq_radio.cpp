@@ -77,7 +77,13 @@ class ZmqRadio final : public demir::Transport {
     if (timeout_ <= 0.0) params.fail("timeout", "'timeout' must be > 0 s");
   }
 
-  ~ZmqRadio() override { close(); }
+  ~ZmqRadio() override {
+    try {
+      close();
+    } catch (const std::exception& e) {  // a destructor must not throw; the sockets go anyway
+      spdlog::error("zmq_radio: while closing: {}", e.what());
+    }
+  }
 
   void open(const std::vector<std::string>& robots, const std::vector<std::string>& local,
             const demir::TransportEnvironment& env, std::uint64_t seed) override {

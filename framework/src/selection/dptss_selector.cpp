@@ -178,6 +178,10 @@ DptssSelector& DptssSelector::operator=(DptssSelector&&) noexcept = default;
 
 void DptssSelector::rebuild(const BeliefSnapshot& s) {
   s.validate();
+  rebuild_sets(s);
+}
+
+void DptssSelector::rebuild_sets(const BeliefSnapshot& s) {
   // The mission's static graph and the team's classes are kept between rebuilds (a mission is
   // not edited while a selector uses it); everything that depends on the beliefs is redone.
   if (!state_ || !state_->g->describes(*s.mission)) {
@@ -267,7 +271,7 @@ void DptssSelector::retag_team(const BeliefSnapshot& s) {
   // A team change usually moves P_ct for whole classes; past a few tasks, one-by-one sorted
   // inserts cost more than rebuilding, which gives the same result by definition.
   if (touched > st.g->n / 8 + 16) {
-    rebuild(s);
+    rebuild_sets(s);  // the classes are already up to date: set_team in it changes nothing
     return;
   }
   for (std::uint32_t i = 0; i < st.g->n; ++i)

@@ -84,6 +84,7 @@ class DEMIR_API DptssSelector {
   struct State;  // opaque; public only so the implementation's helpers can name it
 
  private:
+  void rebuild_sets(const BeliefSnapshot& s);  // rebuild() without validating the snapshot
   void retag_team(const BeliefSnapshot& s);
   DptssOptions options_;
   std::unique_ptr<State> state_;

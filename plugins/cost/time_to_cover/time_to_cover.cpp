@@ -21,7 +21,7 @@ class TimeToCover final : public demir::CostFunction {
     keys.insert(keys.end(), {"lane_width", "margin"});
     params.allow(keys);
     lane_width_ = params.number("lane_width", 0.07, "m");
-    margin_ = params.number("margin", 0.05, "m");
+    if (params.has("margin")) margin_ = params.number("margin", 0.0, "m");
     if (!(lane_width_ > 0.0)) params.fail("lane_width", "'lane_width': must be > 0 m");
   }
 
@@ -40,12 +40,12 @@ class TimeToCover final : public demir::CostFunction {
     if (!(lane > 0.0)) return kInfinity;
     const int n = std::max(1, q.task.reqno());
     const auto share = demir::planning::strip(region, 0, n);
-    const auto lanes = demir::control::CoverRegion::lanes(share.center, share.size, lane, margin_);
+    const auto lanes = demir::control::CoverRegion::lanes(share.center, share.size, lane, margin_.value_or(q.robot.radius));
     std::optional<demir::Vec2> entry;
     if (q.type != nullptr) entry = q.type->start_location(q.task, q.world);
     const demir::Vec2 first = entry.value_or(lanes.front());
     const double reach = travel_.distance(s, q.robot.radius, q.from.position, first);
-    const double sweep = demir::planning::coverage_length(share, lane, margin_);
+    const double sweep = demir::planning::coverage_length(share, lane, margin_.value_or(q.robot.radius));
     const double t = (reach + sweep) / q.robot.max_speed;
     return std::isfinite(t) ? t : kInfinity;
   }
@@ -53,7 +53,7 @@ class TimeToCover final : public demir::CostFunction {
  private:
   demir::planning::TravelEstimator travel_;
   double lane_width_{0.07};
-  double margin_{0.05};
+  std::optional<double> margin_;  // absent: the robot's radius, as the clean task type does
 };
 
 }  // namespace
@@ -67,5 +67,5 @@ DEMIR_REGISTER_COST_FUNCTION(TimeToCover, "time-to-cover", "1.0.0",
       planner: straight    # straight | astar: A* around the scenario's obstacles (default straight)
       grid: 0.05           # m; A* grid cell size (default 0.05, >= 0.005)
       lane_width: 0.07     # m; used when the task's relinfo gives none (default 0.07)
-      margin: 0.05         # m; kept from the region's border, as the clean task type does (default 0.05)
+      margin: 0.035        # m; lanes kept this far from the border (default: the robot's radius, as clean does)
 )")

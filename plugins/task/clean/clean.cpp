@@ -17,8 +17,9 @@ using demir::Progress;
 struct Settings {
   double stuck_time{10.0};
   double lane_width{0.07};
-  double margin{0.05};
+  std::optional<double> margin;  // m; absent: the robot's radius, so the footprint reaches the border
   double speed{0.075};
+  double waypoint_tolerance{0.01};
 };
 
 int member_index(const demir::ExecutionContext& ctx, int& n) {
@@ -41,7 +42,8 @@ class CleanExecution final : public demir::TaskExecution {
     o.max_speed = ctx.spec().max_speed;
     o.tolerance = 0.02;
     // CoverRegion's own lanes, followed as a FollowPath so that progress can count them.
-    cover_.emplace(demir::control::CoverRegion::lanes(share_.center, share_.size, lane, s.margin), o);
+    cover_.emplace(demir::control::CoverRegion::lanes(share_.center, share_.size, lane, s.margin.value_or(ctx.spec().radius)), o,
+                   s.waypoint_tolerance);
     demir::control::GoToPoseOptions a = o;
     go_.emplace(cover_->waypoints().front(), std::nullopt, a);
   }
@@ -112,11 +114,13 @@ class CleanExecution final : public demir::TaskExecution {
 class Clean final : public demir::TaskType {
  public:
   explicit Clean(const demir::Params& params) {
-    params.allow({"stuck_time", "lane_width", "margin", "speed"});
+    params.allow({"stuck_time", "lane_width", "margin", "speed", "waypoint_tolerance"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
     s_.lane_width = params.number("lane_width", 0.07, "m");
-    s_.margin = params.number("margin", 0.05, "m");
+    if (params.has("margin")) s_.margin = params.number("margin", 0.0, "m");
     s_.speed = params.number("speed", 0.075, "m/s");
+    s_.waypoint_tolerance = params.number("waypoint_tolerance", 0.01, "m");
+    if (!(s_.waypoint_tolerance > 0.0)) params.fail("waypoint_tolerance", "'waypoint_tolerance': must be > 0 m");
     if (!(s_.stuck_time > 0.0)) params.fail("stuck_time", "'stuck_time': must be > 0 s");
     if (!(s_.lane_width > 0.0)) params.fail("lane_width", "'lane_width': must be > 0 m");
     if (!(s_.speed > 0.0)) params.fail("speed", "'speed': must be > 0 m/s");
@@ -142,7 +146,7 @@ class Clean final : public demir::TaskType {
     if (!w.spatial()) return 0.0;
     const auto region = demir::planning::read_region(task.relinfo, "region", w.scenario());
     const auto share = demir::planning::strip(region, 0, std::max(1, task.reqno()));
-    return demir::planning::coverage_length(share, lane_width(task), s_.margin) / s_.speed;
+    return demir::planning::coverage_length(share, lane_width(task), margin()) / s_.speed;
   }
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task, demir::ExecutionContext& ctx) const override {
     return std::make_unique<CleanExecution>(task, ctx, s_);
@@ -153,8 +157,10 @@ class Clean final : public demir::TaskType {
   [[nodiscard]] std::vector<demir::Vec2> lanes_of(const demir::Task& task, const demir::WorldView& w, int k) const {
     const auto region = demir::planning::read_region(task.relinfo, "region", w.scenario());
     const auto share = demir::planning::strip(region, k, std::max(1, task.reqno()));
-    return demir::control::CoverRegion::lanes(share.center, share.size, lane_width(task), s_.margin);
+    return demir::control::CoverRegion::lanes(share.center, share.size, lane_width(task), margin());
   }
+  // Without a robot (locations, durations) the margin is a Khepera II's radius.
+  [[nodiscard]] double margin() const { return s_.margin.value_or(0.035); }
   Settings s_;
 };
 
@@ -166,8 +172,9 @@ DEMIR_REGISTER_TASK_TYPE(Clean, "clean", "1.0.0",
   clean:
     stuck_time: 10       # s; asked to move but not moving this long: failed (default 10)
     lane_width: 0.07     # m; lane spacing when the task gives none (default 0.07, the robot's diameter)
-    margin: 0.05         # m; kept from the region's border (default 0.05)
+    margin: 0.035        # m; lanes kept this far from the region's border (default: the robot's radius)
     speed: 0.075         # m/s; sweeping speed assumed by estimated_duration (default 0.075)
+    waypoint_tolerance: 0.01 # m; a lane end counts as passed this close: small, so lane ends get cleaned (default 0.01)
 # a task of this type:
 #   - id: clean_dock
 #     type: clean

@@ -18,3 +18,33 @@ add_test(NAME sdk.warehouse_example
           ${CMAKE_CURRENT_BINARY_DIR}/warehouse)
 set_tests_properties(sdk.warehouse_example PROPERTIES LABELS sdk TIMEOUT 300
   ENVIRONMENT "DEMIR_PLUGIN_PATH=${DEMIR_PLUGIN_BUILD_DIR}")
+
+# The contract suites must be able to fail: run each of their tests on plugins built to break
+# it (broken/), and require that very test to be reported failed.
+set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/broken_plugins)
+demir_add_plugin(contract_broken_task SOURCES broken/broken_task_type.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
+demir_add_plugin(contract_broken_cost SOURCES broken/broken_cost_function.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
+function(sdk_contract_must_catch suite plugin case)
+  add_test(NAME sdk.contract_catches.${case}
+    COMMAND ${suite} --plugin ${plugin} --plugin-dir ${broken_dir} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR} ${ARGN}
+            --gtest_filter=${case})
+  set_tests_properties(sdk.contract_catches.${case} PROPERTIES LABELS sdk
+    PASS_REGULAR_EXPRESSION "\\[  FAILED  \\] ${case} ")
+endfunction()
+set(broken_fixture --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_fixture.yaml)
+foreach(case IN ITEMS RefusesEachInvalidTaskAtItsLocation RefusesUnknownParameters DefaultCostIsFiniteAndGrowsWithDistance
+                      CoalitionAchievesTheValidTaskInTime FailsWhenItsObjectIsRemoved SavedStateIsDeterministic)
+  sdk_contract_must_catch(demir_task_type_contract contract-broken-task TaskTypeContract.${case} ${broken_fixture})
+endforeach()
+foreach(case IN ITEMS FiniteAndNonNegativeEverywhere NeverFallsFartherAway SameAnswerOnEveryRobot RefusesUnknownParameters)
+  sdk_contract_must_catch(demir_cost_function_contract contract-broken-cost CostFunctionContract.${case})
+endforeach()
+
+# Bad input to a suite is reported, with the place in the fixture, not a crash.
+add_test(NAME sdk.contract_malformed_fixture
+  COMMAND demir_task_type_contract --plugin contract-broken-task --plugin-dir ${broken_dir}
+          --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/malformed_fixture.yaml)
+set_tests_properties(sdk.contract_malformed_fixture PROPERTIES LABELS sdk
+  PASS_REGULAR_EXPRESSION "malformed_fixture.yaml:4:[0-9]+: .*invalid")
+add_test(NAME sdk.contract_needs_fixture COMMAND demir_task_type_contract --plugin contract-broken-task --plugin-dir ${broken_dir})
+set_tests_properties(sdk.contract_needs_fixture PROPERTIES LABELS sdk PASS_REGULAR_EXPRESSION "needs --fixture FILE.yaml")

@@ -69,12 +69,12 @@ inline TaskFixture load_task_fixture(const std::string& path) {
   f.file = path;
   if (!root.has("valid")) root.fail("a fixture needs a 'valid' task");
   const Params valid = root.child("valid");
-  if (!valid.is_map()) root.fail("valid", "expected a task mapping {id, type, reqno, relinfo...}");
+  if (!valid.is_map()) root.fail("valid", "'valid': expected a task mapping {id, type, reqno, relinfo...}");
   Mission m = detail::one_task_mission(root, valid.node());
   f.scenario = m.scenario;
   f.valid = m.tasks().front();
   const Params invalid = root.child("invalid");
-  if (!invalid.empty() && !invalid.is_sequence()) root.fail("invalid", "expected a list of {task, error}");
+  if (!invalid.empty() && !invalid.is_sequence()) root.fail("invalid", "'invalid': expected a list of {task, error}");
   for (std::size_t i = 0; i < invalid.size(); ++i) {
     const Params c = invalid.at(i);
     if (!c.is_map()) c.fail("expected {task: {...}, error: \"text expected in the refusal\"}");
@@ -83,7 +83,7 @@ inline TaskFixture load_task_fixture(const std::string& path) {
     t.error = c.required_string("error");
     t.where = c.location();
     const Params task = c.child("task");
-    if (!task.is_map()) c.fail("task", "expected a task mapping {id, type, reqno, relinfo...}");
+    if (!task.is_map()) c.fail("task", "'task': expected a task mapping {id, type, reqno, relinfo...}");
     t.task = detail::one_task_mission(root, task.node()).tasks().front();
     f.invalid.push_back(std::move(t));
   }

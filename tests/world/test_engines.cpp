@@ -1,5 +1,6 @@
 // The controllers driving real engines (Box2D, ODE) through the plugin loader, and the plugins'
 // own parameter handling. The contract suite covers the WorldModel interface itself.
+#include <demir/control/cover_region.hpp>
 #include <demir/control/go_to_pose.hpp>
 #include <demir/control/push_object.hpp>
 #include <demir/interfaces/world_model.hpp>
@@ -239,6 +240,69 @@ TEST_P(Engine, TwoWorldsSteppedInterleavedReplayAWorldSteppedAlone) {
     EXPECT_EQ(alone->robot(r.id).pose.position, a->robot(r.id).pose.position) << r.id;
     EXPECT_EQ(alone->robot(r.id).pose.heading, a->robot(r.id).pose.heading) << r.id;
   }
+}
+
+TEST_P(Engine, CoverRegionSweepsTheRegion) {
+  auto w = make();
+  w->setup(demir::Scenario{}, demir::Team{{robot("r", {{0.5, 0.5}, 0.0})}}, 1);
+  control::CoverRegion cover({1.2, 1.0}, {0.5, 0.3}, 0.1);
+  std::vector<Vec2> cells;
+  for (double x = 1.0; x <= 1.4 + 1e-9; x += 0.1)
+    for (double y = 0.9; y <= 1.1 + 1e-9; y += 0.1) cells.emplace_back(x, y);
+  std::vector<double> near(cells.size(), 1e9);
+  double t = 0;
+  while (!cover.done() && t < 120) {
+    w->command("r", cover.step(w->robot("r")));
+    w->step(kDt);
+    t += kDt;
+    const Vec2 p = w->robot("r").pose.position;
+    for (std::size_t i = 0; i < cells.size(); ++i) near[i] = std::min(near[i], demir::distance(p, cells[i]));
+  }
+  ASSERT_TRUE(cover.done()) << "not done after " << t << " s";
+  for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_LT(near[i], 0.08) << "cell " << cells[i].transpose() << " missed";
+}
+
+TEST_P(Engine, GripperRobotFetchesAnItemIntoAZone) {
+  // Go to the item, grip it, follow a path to the zone, release: the carry task end to end.
+  demir::Scenario sc;
+  demir::WorldObject cup;
+  cup.id = "cup";
+  cup.kind = "item";
+  cup.pose = Pose2{{1.5, 1.0}, 0.0};
+  sc.objects = {cup};
+  sc.zones.push_back({"drop", {1.0, 2.0}, {0.3, 0.3}, {}});
+  auto w = make();
+  w->setup(sc, demir::Team{{robot("g", {{1.0, 1.0}, 0.0}, {"gripper"})}}, 1);
+  control::GoToPoseOptions o;
+  o.tolerance = 0.01;
+  // Stop with the rim 1.5 cm short of the item, facing it.
+  control::GoToPose approach({1.5 - 0.02 - 0.035 - 0.015, 1.0}, 0.0, o);
+  double t = 0;
+  while (!approach.done() && t < 60) {
+    w->command("g", approach.step(w->robot("g")));
+    w->step(kDt);
+    t += kDt;
+  }
+  ASSERT_TRUE(approach.done());
+  demir::RobotCommand grip;
+  grip.grip = demir::RobotCommand::Grip::grip;
+  grip.grip_object = "cup";
+  w->command("g", grip);
+  w->step(kDt);
+  ASSERT_EQ(w->robot("g").held, "cup");
+  control::FollowPath path({{1.3, 1.5}, {1.0, 2.0}});
+  while (!path.done() && t < 120) {
+    w->command("g", path.step(w->robot("g")));
+    w->step(kDt);
+    t += kDt;
+  }
+  ASSERT_TRUE(path.done());
+  demir::RobotCommand release;
+  release.grip = demir::RobotCommand::Grip::release;
+  w->command("g", release);
+  w->step(kDt);
+  EXPECT_EQ(w->robot("g").held, "");
+  EXPECT_TRUE(sc.zones[0].contains(w->object_pose("cup")->position)) << "cup at " << w->object_pose("cup")->position.transpose();
 }
 
 INSTANTIATE_TEST_SUITE_P(Physics, Engine, ::testing::Values("box2d", "ode"),

@@ -44,4 +44,10 @@ step "the example's own CTest test runs the imported demir::task_type_contract"
 step "installed demir validates and runs the example mission (exit 0: achieved)"
 "$prefix/bin/demir" validate "$src/examples/patrol_task/config.yaml"
 "$prefix/bin/demir" run "$src/examples/patrol_task/config.yaml" --out "$work/run" --quiet
+step "installed into the demir prefix, patrol is found without DEMIR_PLUGIN_PATH"
+"$cmake" --install "$work/patrol" --prefix "$prefix" > "$work/install-patrol.log"
+[ -f "$prefix/lib/demir/plugins/libdemir_patrol.so" ] || { echo "patrol not installed into lib/demir/plugins"; exit 1; }
+unset DEMIR_PLUGIN_PATH
+"$prefix/bin/demir" plugins > "$work/plugins-installed.txt"
+grep -q "patrol" "$work/plugins-installed.txt" || { cat "$work/plugins-installed.txt"; echo "installed patrol not found"; exit 1; }
 echo "installed SDK: ok"

@@ -97,7 +97,14 @@ TEST_F(TaskTypeContract, RefusesEachInvalidTaskAtItsLocation) {
 
 TEST_F(TaskTypeContract, RefusesUnknownParameters) {
   const demir::Params bad(demir::load_yaml_string("no_such_parameter_zz: 1", "contract-params"), "contract-params");
-  EXPECT_THROW((void)loader_->create<demir::TaskType>(PluginUnderTest::get().id, bad), demir::InputError);
+  try {
+    (void)loader_->create<demir::TaskType>(PluginUnderTest::get().id, bad);
+    ADD_FAILURE() << "an unknown parameter was accepted";
+  } catch (const demir::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_parameter_zz"), std::string::npos)
+        << "the refusal should name the key: " << e.what();
+    EXPECT_GT(e.where().line, 0) << e.what();
+  }
 }
 
 TEST_F(TaskTypeContract, DefaultCostIsFiniteAndGrowsWithDistance) {

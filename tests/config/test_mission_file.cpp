@@ -189,11 +189,8 @@ TEST(MissionFile, CycleIsPrinted) {
       "tasks:\n  - {id: a, type: work, deps: [c]}\n  - {id: b, type: work, deps: [a]}\n  - {id: c, type: work, deps: [b]}\n"
       "  - {id: d, type: work}\n");
   ASSERT_EQ(errors.size(), 1u) << demir::test::listing(errors);
-  EXPECT_NE(errors[0].message().find("dependency cycle: "), std::string::npos);
-  for (const char* part : {"a -> b", "b -> c", "c -> a"})
-    EXPECT_NE(errors[0].message().find(part), std::string::npos) << errors[0].what();
-  EXPECT_GT(errors[0].where().line, 1);
-  EXPECT_EQ(errors[0].where().column, 5);
+  // Printed in dependency order (b before c: c depends on b), from the task it is reported at.
+  EXPECT_TRUE(has_error(errors, 3, 5, "dependency cycle: b -> c -> a -> b"));
 }
 
 TEST(MissionFile, NegativeOrNonFiniteQuantities) {

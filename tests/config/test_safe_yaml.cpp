@@ -71,6 +71,13 @@ TEST(SafeYaml, NotYamlNamesTheParsersPlace) {
   EXPECT_TRUE(has_error(errors, 1, 5, "not valid YAML: illegal map value"));
 }
 
+TEST(SafeYaml, RefusesNestingTooDeep) {
+  const std::string deep = "a: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  const auto errors = errors_of([&] { (void)load_yaml_string(deep, "deep.yaml"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message().find("not valid YAML"), std::string::npos) << errors[0].what();
+}
+
 TEST(SafeYaml, RefusesRecursiveAlias) {
   // yaml-cpp itself accepts this and builds a node that contains itself: any walk never ends.
   const auto errors = errors_of([] { (void)load_yaml_string("a: &x [1, *x]\n", "loop.yaml"); });

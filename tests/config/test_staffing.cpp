@@ -39,6 +39,15 @@ TEST(Staffing, NoRobotHasTheCapabilities) {
   EXPECT_TRUE(has_error(errors, 7, 37, "task 'fly' needs 1 robot with [camera, wings], but no robot of the team has them"));
 }
 
+TEST(Staffing, CapabilityNobodyHasSuggestsAMisspelling) {
+  const auto errors = config_errors(
+      "team:\n  - {id: r1, capabilities: [griper]}\n  - {id: r2, capabilities: [camera]}\n"
+      "mission:\n  tasks:\n    - {id: grab, type: work, reqcap: [gripper, camera]}\n");
+  EXPECT_TRUE(has_error(errors, 6, 38,
+                        "task 'grab' needs 1 robot with [camera, gripper], but no robot of the team has them; no robot "
+                        "has 'gripper' (did you mean 'griper', which r1 has?)"));
+}
+
 TEST(Staffing, OneSlotOfSeveral) {
   const auto errors = config_errors(
       kTeam + "mission:\n  tasks:\n    - id: t\n      type: work\n      slots:\n        - {capabilities: [push], count: 2}\n"

@@ -57,6 +57,29 @@ std::size_t max_assignment(const std::vector<std::vector<int>>& can_fill, std::s
   return matched;
 }
 
+// For a capability nobody has, the likely misspelling among the team's own capabilities.
+std::string missing_caps_hint(const std::vector<std::string>& need, const Team& team) {
+  std::vector<std::string> all;
+  for (const auto& r : team.robots) all.insert(all.end(), r.capabilities.begin(), r.capabilities.end());
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::string hint;
+  for (const auto& cap : need) {
+    if (std::binary_search(all.begin(), all.end(), cap)) continue;
+    hint += "; no robot has '" + cap + "'";
+    const std::string near = nearest(cap, all);
+    if (near.empty()) continue;
+    hint += " (did you mean '" + near + "', which ";
+    for (const auto& r : team.robots)
+      if (r.has(near)) {
+        hint += r.id;
+        break;
+      }
+    hint += " has?)";
+  }
+  return hint;
+}
+
 }  // namespace
 
 void validate_staffing(const Mission& mission, const Team& team,
@@ -92,7 +115,8 @@ void validate_staffing(const Mission& mission, const Team& team,
                                             (capable.empty() ? std::string("no robot of the team has them")
                                                              : "only " + plural(capable.size(), "robot", "robots") +
                                                                    " of the team " + (capable.size() == 1 ? "has" : "have") +
-                                                                   " them (" + robots_text(capable) + ")")));
+                                                                   " them (" + robots_text(capable) + ")") +
+                                            missing_caps_hint(need, team)));
         slots_ok = false;
       } else if (able.size() < count) {
         errs.add(InputError(slot.where, head + " and capacity >= " + number(task.reqcs) + " (reqcs), but only " +

@@ -5,7 +5,7 @@ target_link_libraries(demir_world_tests PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(demir_world_tests)
 gtest_discover_tests(demir_world_tests TEST_PREFIX world. PROPERTIES LABELS world)
 
-foreach(id IN ITEMS box2d ode kinematic)
+foreach(id IN ITEMS box2d ode kinematic abstract)
   if(TARGET ${id})
     add_test(NAME contract.demir_world_contract.${id}
              COMMAND demir_world_contract --plugin ${id} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR})

@@ -32,6 +32,10 @@ demir::RobotSpec robot(const std::string& id, std::optional<Pose2> start, std::v
   return r;
 }
 
+// A macro, not a helper: GTEST_SKIP() only leaves the function it is written in.
+#define DEMIR_NEED_SPATIAL() \
+  if (!features_.spatial) GTEST_SKIP() << "plugin is not spatial (features().spatial == false)"
+
 RobotCommand drive(double linear = 0.0, double angular = 0.0) {
   RobotCommand c;
   c.linear = linear;
@@ -54,9 +58,6 @@ class WorldContract : public ::testing::Test {
   std::shared_ptr<demir::WorldModel> make() {
     return loader_->create<demir::WorldModel>(demir::contract::PluginUnderTest::get().id, demir::Params{});
   }
-  void need_spatial() {
-    if (!features_.spatial) GTEST_SKIP() << "plugin is not spatial (features().spatial == false)";
-  }
   static demir::Scenario arena() { return demir::Scenario{}; }  // 5 m × 5 m with walls
   void run(demir::WorldModel& w, double seconds) {
     const int n = static_cast<int>(std::lround(seconds / kDt));
@@ -69,7 +70,7 @@ class WorldContract : public ::testing::Test {
 };
 
 TEST_F(WorldContract, DrivesStraightAtTheCommandedSpeed) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Team team{{robot("r", Pose2{{1.0, 2.5}, 0.3})}};
   world_->setup(arena(), team, 1);
   world_->command("r", drive(0.05, 0.0));
@@ -84,7 +85,7 @@ TEST_F(WorldContract, DrivesStraightAtTheCommandedSpeed) {
 }
 
 TEST_F(WorldContract, LinearSpeedIsCappedAtTheRobotsMaxSpeed) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Team team{{robot("r", Pose2{{1.0, 2.5}, 0.0})}};
   team.robots[0].max_speed = 0.04;
   world_->setup(arena(), team, 1);
@@ -94,7 +95,7 @@ TEST_F(WorldContract, LinearSpeedIsCappedAtTheRobotsMaxSpeed) {
 }
 
 TEST_F(WorldContract, RotatesInPlace) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Team team{{robot("r", Pose2{{2.5, 2.5}, 0.0})}};
   world_->setup(arena(), team, 1);
   world_->command("r", drive(0.0, 1.0));
@@ -110,7 +111,7 @@ TEST_F(WorldContract, RotatesInPlace) {
 }
 
 TEST_F(WorldContract, TwoRobotsNeverOverlap) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.collisions) GTEST_SKIP() << "plugin has no collisions";
   demir::Team team{{robot("a", Pose2{{2.2, 2.5}, 0.0}), robot("b", Pose2{{2.8, 2.5}, M_PI})}};
   world_->setup(arena(), team, 1);
@@ -126,7 +127,7 @@ TEST_F(WorldContract, TwoRobotsNeverOverlap) {
 }
 
 TEST_F(WorldContract, WallsHold) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.collisions) GTEST_SKIP() << "plugin has no collisions";
   demir::Team team{{robot("w", Pose2{{0.3, 2.5}, M_PI}), robot("c", Pose2{{4.6, 4.6}, M_PI / 4})}};
   world_->setup(arena(), team, 1);
@@ -145,7 +146,7 @@ TEST_F(WorldContract, WallsHold) {
 }
 
 TEST_F(WorldContract, ProximitySensorsSeeAWall) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.proximity) GTEST_SKIP() << "plugin has no IR proximity sensors";
   demir::Team team{{robot("r", Pose2{{kRadius + 0.05, 2.5}, M_PI})}};
   world_->setup(arena(), team, 1);
@@ -163,7 +164,7 @@ TEST_F(WorldContract, ProximitySensorsSeeAWall) {
 }
 
 TEST_F(WorldContract, GripperAttachesCarriesAndReleases) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.gripper) GTEST_SKIP() << "plugin has no gripper";
   demir::Scenario sc = arena();
   demir::WorldObject item;
@@ -242,20 +243,20 @@ class HeavyBox : public WorldContract {
 };
 
 TEST_F(HeavyBox, OneRobotCannotMoveIt) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.pushing) GTEST_SKIP() << "plugin has no physical pushing";
   EXPECT_LT(push_with(1), 0.05);
 }
 
 TEST_F(HeavyBox, TwoRobotsCan) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   if (!features_.pushing) GTEST_SKIP() << "plugin has no physical pushing";
   EXPECT_GE(push_with(2), 0.5);
 }
 
 // Same seed, same commands: the same trajectories, bit for bit.
 TEST_F(WorldContract, SameSeedSameTrajectories) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Scenario sc = arena();
   for (int i = 0; i < 4; ++i) {
     demir::WorldObject o;
@@ -296,7 +297,7 @@ TEST_F(WorldContract, SameSeedSameTrajectories) {
 }
 
 TEST_F(WorldContract, HundredRobotsStepWithoutBlowUp) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Team team;
   for (int i = 0; i < 100; ++i) team.robots.push_back(robot("r" + std::to_string(i), std::nullopt));
   world_->setup(arena(), team, 3);
@@ -313,7 +314,7 @@ TEST_F(WorldContract, HundredRobotsStepWithoutBlowUp) {
 }
 
 TEST_F(WorldContract, DisabledRobotStops) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Team team{{robot("r", Pose2{{1.0, 1.0}, 0.0})}};
   world_->setup(arena(), team, 1);
   world_->command("r", drive(0.05, 0.0));
@@ -328,6 +329,7 @@ TEST_F(WorldContract, DisabledRobotStops) {
 }
 
 TEST_F(WorldContract, RemovedObjectIsGone) {
+  DEMIR_NEED_SPATIAL();
   demir::Scenario sc = arena();
   demir::WorldObject o;
   o.id = "lost";
@@ -361,7 +363,7 @@ TEST_F(WorldContract, BadInputIsRefusedNotCrashed) {
 }
 
 TEST_F(WorldContract, OverfullArenaIsAnInputError) {
-  need_spatial();
+  DEMIR_NEED_SPATIAL();
   demir::Scenario sc;
   sc.arena = {0.3, 0.3};
   demir::Team team;

@@ -1,5 +1,6 @@
 #include <demir/psplib/conversion.hpp>
 
+#include <charconv>
 #include <set>
 #include <sstream>
 
@@ -44,6 +45,13 @@ std::vector<std::set<int>> kept_predecessors(const Instance& inst) {
   };
   for (std::size_t i = 0; i < n; ++i) resolve(resolve, i);
   return kept;
+}
+
+// The shortest text that reads back as the same double (0.1, not 0.10000000000000001).
+std::string number(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
 }
 
 std::vector<Slot> slots_of(const Job& j) {
@@ -102,14 +110,13 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
   }
   const double limit = options.time_limit > 0 ? options.time_limit : 10.0 * std::max(inst.horizon, 1);
   std::ostringstream y;
-  y.precision(17);
   y << "# demir run config converted from PSPLIB " << inst.name << " (see docs/psplib.md).\n"
     << "# " << c.mission.size() << " jobs; capacities " << caps.str() << " -> " << robots
     << " robots; horizon " << inst.horizon << ". One period is one simulated second.\n"
     << "name: " << inst.name << "\n"
     << "seed: " << options.seed << "\n"
-    << "time_step: " << options.time_step << "\n"
-    << "time_limit: " << limit << "\n"
+    << "time_step: " << number(options.time_step) << "\n"
+    << "time_limit: " << number(limit) << "\n"
     << "selection: " << options.selection << "\n"
     << "world: {id: abstract}\n"
     << "transport: {id: ideal}\n"
@@ -132,7 +139,7 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
       for (std::size_t d = 0; d < t.deps.size(); ++d) y << (d ? ", " : "") << t.deps[d];
       y << "]";
     }
-    y << ", relinfo: {duration: " << t.relinfo.number("duration", 0.0) << "}}\n";
+    y << ", relinfo: {duration: " << number(t.relinfo.number("duration", 0.0)) << "}}\n";
   }
   return y.str();
 }

@@ -56,6 +56,17 @@ TEST(RobotModel, BadParamsAreInputErrorsWithTheirLocation) {
   EXPECT_THROW((void)RobotModel::from_params(yaml("ir_range: abc\n")), demir::InputError);
 }
 
+TEST(RobotModel, PushersNeededMatchesTheHeavyBoxCalibration) {
+  const RobotModel m;
+  // The contract's heavy box: one robot fails, two succeed (checked on the engines).
+  EXPECT_EQ(m.pushers_needed(0.5, 0.15), 2);
+  EXPECT_EQ(m.pushers_needed(0.05, 0.5), 1);
+  EXPECT_EQ(m.pushers_needed(2.0, 0.3), 15);  // 5.89 N · 1.2 / 0.5 N = 14.1
+  RobotModel strong;
+  strong.max_force = 1.0;
+  EXPECT_EQ(strong.pushers_needed(0.5, 0.15), 1);
+}
+
 TEST(RobotModel, GripNeedsReachAndFacing) {
   const RobotModel m;
   const demir::Pose2 r{{0, 0}, 0};

@@ -61,6 +61,11 @@ std::pair<double, double> RobotModel::achievable(const RobotCommand& cmd, double
   return {v, w};
 }
 
+int RobotModel::pushers_needed(double mass, double friction) const {
+  const double resist = 1.2 * std::max(0.0, friction) * std::max(0.0, mass) * 9.81;
+  return std::max(1, static_cast<int>(std::ceil(resist / max_force - 1e-9)));
+}
+
 bool RobotModel::can_grip(const Pose2& robot, double radius, const Vec2& item, double item_radius) const {
   const Vec2 d = item - robot.position;
   const double gap = d.norm() - radius - item_radius;

@@ -51,6 +51,11 @@ struct DEMIR_API RobotModel {
   // What a command becomes on this robot: wheel-clamped, then linear capped at `max_speed` (m/s).
   [[nodiscard]] std::pair<double, double> achievable(const RobotCommand& cmd, double max_speed) const;
 
+  // Robots needed to push a box of `mass` (kg) and ground `friction` μ: the least n whose
+  // n·max_force beats μ·m·g (g = 9.81 m/s²) by 20 %, so the box moves rather than creeps.
+  // The `reqno` a push task should ask for.
+  [[nodiscard]] int pushers_needed(double mass, double friction) const;
+
   // Whether an item at `item` (radius item_radius) can be gripped by a robot at `robot` of `radius`.
   [[nodiscard]] bool can_grip(const Pose2& robot, double radius, const Vec2& item, double item_radius) const;
   // Whether `target` is inside the camera's field of view and range from `robot`.

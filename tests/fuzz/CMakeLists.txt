@@ -1,0 +1,66 @@
+# libFuzzer targets for every decoder of untrusted input (docs/fuzzing.md). Only added with
+# -DDEMIR_BUILD_FUZZ=ON and clang; scripts/fuzz.sh builds and runs them.
+#
+# The decoders' sources are compiled here into a static library with coverage instrumentation
+# and ASan/UBSan, instead of linking the shared kernel: libFuzzer is blind to code built without
+# -fsanitize=fuzzer-no-link, and instrumenting only what the targets need keeps the CI's clang
+# build to a dozen files rather than the whole kernel.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "DEMIR_BUILD_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+endif()
+
+set(kernel ${PROJECT_SOURCE_DIR}/framework)
+
+# Sanitizers are PUBLIC so every object and the final link agree; recover is off so UBSan
+# findings abort like ASan ones and the fuzzer records them as crashes.
+add_library(demir_fuzz_flags INTERFACE)
+target_compile_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+  -fno-omit-frame-pointer -g)
+target_link_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined)
+
+add_library(demir_fuzz_kernel STATIC
+  ${kernel}/src/core/error.cpp
+  ${kernel}/src/comms/frame.cpp
+  ${kernel}/src/protocol/codec.cpp
+  ${kernel}/src/config/fields.cpp
+  ${kernel}/src/config/params.cpp
+  ${kernel}/src/config/safe_yaml.cpp
+  ${kernel}/src/config/mission_loader.cpp
+  ${kernel}/src/config/run_config_loader.cpp
+  ${kernel}/src/config/staffing.cpp
+  ${kernel}/src/mission/mission.cpp
+  ${kernel}/src/psplib/instance.cpp)
+target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include)
+target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf
+  PRIVATE Boost::headers)
+target_compile_options(demir_fuzz_kernel PRIVATE -fsanitize=fuzzer-no-link)
+# codec.cpp includes "proto/demir_wire.pb.h", as laid out in the kernel's build folder. protoc
+# is called directly: protobuf_generate() derives the output folder from the .proto's path
+# relative to this folder, which for a file outside it is not where the compile looks.
+set(fuzz_proto_out ${CMAKE_CURRENT_BINARY_DIR}/proto/proto)
+file(MAKE_DIRECTORY ${fuzz_proto_out})
+add_custom_command(OUTPUT ${fuzz_proto_out}/demir_wire.pb.cc ${fuzz_proto_out}/demir_wire.pb.h
+  COMMAND protobuf::protoc --cpp_out=${fuzz_proto_out} -I ${kernel}/proto ${kernel}/proto/demir_wire.proto
+  DEPENDS ${kernel}/proto/demir_wire.proto protobuf::protoc
+  COMMENT "protoc demir_wire.proto (fuzz build)")
+target_sources(demir_fuzz_kernel PRIVATE ${fuzz_proto_out}/demir_wire.pb.cc)
+target_include_directories(demir_fuzz_kernel PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto)
+demir_warnings(demir_fuzz_kernel)
+
+# One libFuzzer binary per decoder: fuzz_<name> from fuzz_<name>.cpp.
+foreach(name protocol frame config psplib)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE demir_fuzz_kernel Boost::headers)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  demir_warnings(fuzz_${name})
+endforeach()
+
+# A config's relative `mission:` path is resolved against its own folder: naming the input as if
+# it were in configs/ lets the fuzzer reach real missions (../missions/warmup.yaml), wherever it runs.
+target_compile_definitions(fuzz_config PRIVATE DEMIR_FUZZ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+# Writes valid encoded messages and frames: the seed corpora of fuzz_protocol and fuzz_frame.
+add_executable(fuzz_seed_corpus seed_corpus.cpp)
+target_link_libraries(fuzz_seed_corpus PRIVATE demir_fuzz_kernel)
+demir_warnings(fuzz_seed_corpus)

@@ -42,7 +42,7 @@ class OdeWorld final : public demir::WorldModel {
  public:
   explicit OdeWorld(const demir::Params& p) {
     std::vector<std::string> keys = RobotModel::keys();
-    keys.insert(keys.end(), {"iterations", "contact_friction", "erp", "cfm", "placement_clearance"});
+    keys.insert(keys.end(), {"iterations", "contact_friction", "erp", "cfm", "placement_clearance", "max_step"});
     p.allow(keys);
     model_ = RobotModel::from_params(p);
     iterations_ = static_cast<int>(p.integer("iterations", 20));
@@ -52,6 +52,8 @@ class OdeWorld final : public demir::WorldModel {
     if (erp_ <= 0 || erp_ > 1) p.fail("erp", "'erp' must be in (0, 1]");
     cfm_ = p.number("cfm", 1e-5);
     clearance_ = p.number("placement_clearance", 0.02, "m");
+    max_step_ = p.number("max_step", 0.02, "s");
+    if (max_step_ <= 0) p.fail("max_step", "'max_step' must be > 0 s");
     init_ode_once();
   }
   ~OdeWorld() override { destroy(); }
@@ -131,13 +133,19 @@ class OdeWorld final : public demir::WorldModel {
       dJointSetLMotorParam(r.drive, dParamVel, r.v);
       dJointSetAMotorParam(r.turn, dParamVel3, r.w);
     }
-    dSpaceCollide(space_, this, &OdeWorld::near_callback);
-    // ODE's solver reorders constraints with its global RNG; giving each world its own seed
-    // keeps two worlds in one process (or one after another) reproducible.
-    dRandSetSeed(rand_seed_);
-    dWorldQuickStep(world_, dt);
-    rand_seed_ = dRandGetSeed();
-    dJointGroupEmpty(contacts_);
+    // Long steps are split: ODE's contacts go unstable well before Box2D's do.
+    if (dt / max_step_ > 1e6) throw demir::InputError("ode: step dt = " + std::to_string(dt) + " s is over a million sub-steps");
+    const int n = std::max(1, static_cast<int>(std::ceil(dt / max_step_ - 1e-9)));
+    const double h = dt / n;
+    for (int i = 0; i < n; ++i) {
+      dSpaceCollide(space_, this, &OdeWorld::near_callback);
+      // ODE's solver reorders constraints with its global RNG; giving each world its own seed
+      // keeps two worlds in one process (or one after another) reproducible.
+      dRandSetSeed(rand_seed_);
+      dWorldQuickStep(world_, h);
+      rand_seed_ = dRandGetSeed();
+      dJointGroupEmpty(contacts_);
+    }
     time_ += dt;
   }
 
@@ -439,7 +447,7 @@ class OdeWorld final : public demir::WorldModel {
 
   RobotModel model_;
   int iterations_{20};
-  double contact_friction_{0.3}, erp_{0.2}, cfm_{1e-5}, clearance_{0.02};
+  double contact_friction_{0.3}, erp_{0.2}, cfm_{1e-5}, clearance_{0.02}, max_step_{0.02};
   dWorldID world_{nullptr};
   dSpaceID space_{nullptr};
   dJointGroupID contacts_{nullptr};
@@ -478,4 +486,5 @@ DEMIR_REGISTER_WORLD_MODEL(OdeWorld, "ode", "1.0.0",
     erp: 0.2                   # ODE error reduction parameter, (0, 1] (default 0.2)
     cfm: 1.0e-5                # ODE constraint force mixing (default 1e-5)
     placement_clearance: 0.02  # m, least gap between randomly placed footprints (default 0.02)
+    max_step: 0.02             # s, a longer step(dt) is split into equal sub-steps (default 0.02)
 )")

@@ -313,6 +313,25 @@ TEST_F(WorldContract, HundredRobotsStepWithoutBlowUp) {
   }
 }
 
+TEST_F(WorldContract, LongStepsStayInsideTheArena) {
+  // A runner may tick slowly (dt = 0.5 s); the world must stay sound, sub-stepping if it needs to.
+  DEMIR_NEED_SPATIAL();
+  demir::Team team;
+  for (int i = 0; i < 30; ++i) team.robots.push_back(robot("r" + std::to_string(i), std::nullopt));
+  world_->setup(arena(), team, 4);
+  for (int k = 0; k < 40; ++k) {
+    for (const auto& r : team.robots) world_->command(r.id, drive(0.075, 0.5));
+    world_->step(0.5);
+  }
+  EXPECT_NEAR(world_->time(), 20.0, 1e-9);
+  for (const auto& r : team.robots) {
+    const auto p = world_->robot(r.id).pose;
+    ASSERT_TRUE(p.position.allFinite() && std::isfinite(p.heading)) << r.id;
+    EXPECT_GE(p.position.minCoeff(), kRadius - 0.01) << r.id << " left the arena";
+    EXPECT_LE(p.position.maxCoeff(), 5.0 - kRadius + 0.01) << r.id << " left the arena";
+  }
+}
+
 TEST_F(WorldContract, DisabledRobotStops) {
   DEMIR_NEED_SPATIAL();
   demir::Team team{{robot("r", Pose2{{1.0, 1.0}, 0.0})}};

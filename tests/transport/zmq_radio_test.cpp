@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <map>
+#include <random>
 #include <thread>
 
 namespace {
@@ -144,6 +145,42 @@ TEST(ZmqRadio, GoodFramesBeforeDamageInOneMessageStillArrive) {
   ASSERT_TRUE(t->inject_raw("a", spoof));
   EXPECT_TRUE(t->receive("a").empty());
   EXPECT_EQ(t->stats().malformed, 2u);
+  // Nor may a frame claim a send time ahead of the radio's clock: it would stall its sender.
+  std::string future;
+  demir::comms::encode(demir::comms::FrameKind::data, 3, 1e9, "a", "b", "from the future", future);
+  ASSERT_TRUE(t->inject_raw("a", future));
+  EXPECT_TRUE(t->receive("b").empty());
+  EXPECT_EQ(t->stats().malformed, 3u);
+  t->send({"a", "b", "now"});
+  EXPECT_EQ(t->receive("b").size(), 1u);
+}
+
+TEST(ZmqRadio, MutatedMessagesNeverCrashTheHub) {
+  demir::PluginLoader loader;
+  Env env;
+  auto t = make(loader, "{max_payload: 4096}");
+  t->open({"a", "b", "c"}, {"a", "b", "c"}, env, 1);
+  std::mt19937_64 rng(8);
+  std::string good;
+  demir::comms::encode(demir::comms::FrameKind::data, 0, 0.0, "a", "b", "payload one", good);
+  demir::comms::encode(demir::comms::FrameKind::data, 1, 0.0, "a", "", "payload two", good);
+  std::uint64_t injected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string m = good;
+    for (int f = 0, n = 1 + static_cast<int>(rng() % 3); f < n; ++f) m[rng() % m.size()] = static_cast<char>(rng());
+    if (rng() % 3 == 0) m.resize(rng() % (m.size() + 16), '\x7f');
+    ASSERT_TRUE(t->inject_raw("a", m));
+    ++injected;
+    if (i % 500 == 0) (void)t->stats();
+  }
+  const auto s = t->stats();
+  EXPECT_GT(s.malformed, 0u);
+  EXPECT_LE(s.malformed, injected);
+  for (const char* r : {"a", "b", "c"}) (void)t->receive(r);  // whatever got through is ordinary mail
+  t->send({"a", "b", "alive"});
+  const auto got = t->receive("b");
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got.back().payload, "alive");
 }
 
 TEST(ZmqRadio, BandwidthDelaysOverTheWire) {

@@ -323,6 +323,11 @@ class ZmqRadio final : public demir::Transport {
       return malformed("hub", identity, "sender field '" + printable(f.from) + "' does not match the connection");
     if (f.kind == FrameKind::hello) return;  // a remote robot joining
     if (f.kind != FrameKind::data) return malformed("hub", identity, "a delivery frame sent to the radio");
+    // Nobody sends from the future; a frame that claims to would hold back every later message
+    // of its sender (order is kept), so it is refused.
+    if (f.time > env_->now())
+      return malformed("hub", identity, "send time " + std::to_string(f.time) + " s is ahead of the radio's clock (" +
+                                            std::to_string(env_->now()) + " s)");
 
     const std::string from(f.from);
     receivers_.clear();

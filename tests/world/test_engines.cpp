@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <fstream>
+#include <thread>
 #include <iterator>
 #include <yaml-cpp/yaml.h>
 
@@ -303,6 +304,33 @@ TEST_P(Engine, GripperRobotFetchesAnItemIntoAZone) {
   w->step(kDt);
   EXPECT_EQ(w->robot("g").held, "");
   EXPECT_TRUE(sc.zones[0].contains(w->object_pose("cup")->position)) << "cup at " << w->object_pose("cup")->position.transpose();
+}
+
+TEST_P(Engine, SteppingFromAnotherThreadGivesTheSameRun) {
+  demir::Team team;
+  for (int i = 0; i < 10; ++i) {
+    demir::RobotSpec r;
+    r.id = "r" + std::to_string(i);
+    team.robots.push_back(r);
+  }
+  auto run = [&](demir::WorldModel& w) {
+    for (int k = 0; k < 200; ++k) {
+      for (const auto& r : team.robots) {
+        demir::RobotCommand c;
+        c.linear = 0.075;
+        c.angular = 0.8;
+        w.command(r.id, c);
+      }
+      w.step(kDt);
+    }
+  };
+  auto here = make(), there = make();
+  here->setup(demir::Scenario{}, team, 2);
+  there->setup(demir::Scenario{}, team, 2);
+  run(*here);
+  std::thread worker([&] { run(*there); });
+  worker.join();
+  for (const auto& r : team.robots) EXPECT_EQ(here->robot(r.id).pose.position, there->robot(r.id).pose.position) << r.id;
 }
 
 INSTANTIATE_TEST_SUITE_P(Physics, Engine, ::testing::Values("box2d", "ode"),

@@ -36,6 +36,10 @@ struct GeomTag {
 void init_ode_once() {
   static std::once_flag once;
   std::call_once(once, [] { dInitODE2(0); });
+  // ODE keeps collision scratch data per thread; a runner may step from a thread other than
+  // the one that created the world.
+  thread_local bool ready = false;
+  if (!ready) ready = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
 }
 
 class OdeWorld final : public demir::WorldModel {
@@ -127,6 +131,7 @@ class OdeWorld final : public demir::WorldModel {
 
   void step(double dt) override {
     if (!world_) throw demir::InputError("ode: step() before setup()");
+    init_ode_once();
     if (!(dt > 0 && std::isfinite(dt))) throw demir::InputError("ode: step needs dt > 0 s, got " + std::to_string(dt));
     for (auto& r : robots_) {
       handle_grip(r);

@@ -6,6 +6,7 @@
 #include <demir/control/go_to_pose.hpp>
 #include <demir/control/placement.hpp>
 #include <demir/planning/grip_sequence.hpp>
+#include <demir/planning/object_tracker.hpp>
 #include <demir/planning/stuck_monitor.hpp>
 #include <demir/planning/target.hpp>
 #include <demir/sdk/register.hpp>
@@ -32,7 +33,9 @@ class DeliverExecution final : public demir::TaskExecution {
         target_(demir::planning::read_target(task.relinfo, "target", ctx.scenario())),
         tolerance_(task.relinfo.number("tolerance", s.tolerance, "m")),
         grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts),
-        stuck_(s.stuck_time) {
+        stuck_(s.stuck_time),
+        tracker_(object_),
+        item_radius_(item_radius(ctx, object_)) {
     auto o = drive(ctx);
     o.tolerance = 0.01;
     go_.emplace(target_.point, std::nullopt, o);
@@ -47,7 +50,12 @@ class DeliverExecution final : public demir::TaskExecution {
       return p;
     }
     const auto& st = ctx.state();
-    const auto item = ctx.object_pose(object_);
+    // A held item rides in the gripper, just ahead: the belief (camera-only) would not follow it.
+    if (st.held == object_) {
+      const demir::Vec2 h{std::cos(st.pose.heading), std::sin(st.pose.heading)};
+      tracker_.infer({st.pose.position + h * (ctx.spec().radius + item_radius_), st.pose.heading});
+    }
+    const auto item = tracker_.update(ctx);
     if (!item) return failed(p, "object '" + object_ + "' is lost");
     p.in_place = arrived_;
     if (phase_ == Phase::released) {
@@ -142,6 +150,8 @@ class DeliverExecution final : public demir::TaskExecution {
   double tolerance_;
   demir::planning::GripSequence grip_;
   demir::planning::StuckMonitor stuck_;
+  demir::planning::ObjectTracker tracker_;
+  double item_radius_;
   std::optional<demir::control::GoToPose> go_;
   Phase phase_{Phase::grip};
   bool arrived_{false};

@@ -6,6 +6,7 @@
 // is lost or a robot is stuck on its way behind the box.
 #include <demir/control/placement.hpp>
 #include <demir/control/push_object.hpp>
+#include <demir/planning/object_tracker.hpp>
 #include <demir/planning/stuck_monitor.hpp>
 #include <demir/planning/target.hpp>
 #include <demir/sdk/register.hpp>
@@ -35,6 +36,13 @@ double half_extent(const demir::WorldObject& o, double heading, const demir::Vec
   return along_x * o.size.x() / 2 + along_y * o.size.y() / 2;
 }
 
+// Pressed against something ahead: a front IR sensor reads (almost) nothing between the rims.
+bool touching(const demir::RobotState& s) {
+  for (std::size_t k = 0; k < s.proximity.size() && k < s.proximity_angles.size(); ++k)
+    if (std::abs(demir::wrap_angle(s.proximity_angles[k])) < 0.4 && s.proximity[k] < 0.02) return true;
+  return false;
+}
+
 class PushExecution final : public demir::TaskExecution {
  public:
   PushExecution(const demir::Task& task, demir::ExecutionContext& ctx, const Settings& s)
@@ -43,7 +51,8 @@ class PushExecution final : public demir::TaskExecution {
         tolerance_(task.relinfo.number("tolerance", s.tolerance, "m")),
         reqno_(task.reqno()),
         s_(s),
-        stuck_(s.stuck_time) {
+        stuck_(s.stuck_time),
+        tracker_(object_) {
     const auto* decl = ctx.scenario().object(object_);
     const auto pose = ctx.object_pose(object_);
     demir::control::PushOptions o;
@@ -61,6 +70,8 @@ class PushExecution final : public demir::TaskExecution {
     const int n = std::max<int>(1, static_cast<int>(c.size()));
     const int k = me == c.end() ? 0 : static_cast<int>(me - c.begin());
     o.lane = (k - (n - 1) / 2.0) * (2.0 * ctx.spec().radius + s.lane_gap);
+    lane_ = o.lane;
+    contact_ = o.robot_radius + o.object_half;
     push_.emplace(target_.point, o);
   }
 
@@ -72,7 +83,7 @@ class PushExecution final : public demir::TaskExecution {
       p.in_place = true;
       return p;
     }
-    const auto box = ctx.object_pose(object_);
+    const auto box = tracker_.update(ctx);
     if (!box) return failed(p, "object '" + object_ + "' is lost");
     const double left = demir::distance(box->position, target_.point);
     if (!start_) start_ = left;
@@ -107,6 +118,13 @@ class PushExecution final : public demir::TaskExecution {
       return p;
     }
     ctx.command(push_->step(st));
+    // Without a camera the robot's belief never sees the box move; while pressed against it, the
+    // box is where the bumper is: just ahead, this robot's lane off its centre.
+    if (touching(st)) {
+      const demir::Vec2 h{std::cos(st.pose.heading), std::sin(st.pose.heading)};
+      const demir::Vec2 left{-h.y(), h.x()};
+      tracker_.infer({st.pose.position + h * contact_ - left * lane_, box->heading});
+    }
     // Stall watch over joint pushing only: approach and waiting do not count.
     if (!anchor_ || demir::distance(box->position, *anchor_) > s_.stall_distance) reset_stall(*box);
     else pushed_still_ += ctx.dt();
@@ -143,6 +161,9 @@ class PushExecution final : public demir::TaskExecution {
   int reqno_;
   Settings s_;
   demir::planning::StuckMonitor stuck_;
+  demir::planning::ObjectTracker tracker_;
+  double lane_{0.0};
+  double contact_{0.0};
   std::optional<demir::control::PushObject> push_;
   std::optional<double> start_;
   std::optional<demir::Vec2> anchor_;

@@ -105,12 +105,21 @@ std::vector<fs::path> PluginLoader::default_search_path() {
     while (std::getline(ss, part, ':'))
       if (!part.empty()) out.emplace_back(part);
   }
-  out.emplace_back(DEMIR_PLUGIN_BUILD_DIR);
-  // Relocatable installs: <prefix>/lib/libdemir.so finds <prefix>/lib/demir/plugins.
+  // The kernel's own folder tells a build tree from an install: <build>/lib/libdemir.so sits
+  // beside <build>/lib/demir/plugins, and so does <prefix>/lib/libdemir.so. The build tree's
+  // folder is searched only when this kernel is the build tree's, so an installed demir never
+  // picks up plugins from a build tree that happens to still exist.
+  fs::path kernel_dir;
   try {
-    out.push_back(boost::dll::this_line_location().parent_path() / "demir" / "plugins");
+    kernel_dir = boost::dll::this_line_location().parent_path();
   } catch (const std::exception&) {
   }
+  const fs::path build_dir = fs::path(DEMIR_PLUGIN_BUILD_DIR).lexically_normal();
+  std::error_code ec;
+  if (kernel_dir.empty() ||
+      fs::weakly_canonical(kernel_dir / "demir" / "plugins", ec) == fs::weakly_canonical(build_dir, ec))
+    out.push_back(build_dir);
+  if (!kernel_dir.empty()) out.push_back(kernel_dir / "demir" / "plugins");
   out.emplace_back(DEMIR_PLUGIN_INSTALL_DIR);
   std::vector<fs::path> unique;
   for (auto& p : out) {

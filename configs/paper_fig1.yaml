@@ -1,0 +1,23 @@
+# Fig. 1 on box2d: five gripper robots placed at random from the seed. Robots at twice a
+# Khepera II's speed (max_wheel_speed 20 rad/s, max_speed 0.15 m/s) to keep the run short.
+name: paper_fig1
+mission: ../missions/paper_fig1.yaml
+
+team:
+  - {id: r1, capabilities: [gripper], max_speed: 0.15}
+  - {id: r2, capabilities: [gripper], max_speed: 0.15}
+  - {id: r3, capabilities: [gripper], max_speed: 0.15}
+  - {id: r4, capabilities: [gripper], max_speed: 0.15}
+  - {id: r5, capabilities: [gripper], max_speed: 0.15}
+
+world:
+  id: box2d
+  params:
+    max_wheel_speed: 20   # rad/s: 0.15 m/s
+transport: ideal
+tie_break: gpr
+selection: dptss
+
+seed: 2   # seed 1 places a robot that knocks item03 away unseen (docs/task_types.md)
+time_step: 0.02   # s
+time_limit: 1800  # s, simulated

@@ -39,13 +39,14 @@ seeds_of() {
 }
 
 failed=()
+mkdir -p "$build/logs"
 for t in "${targets[@]}"; do
   bin="$build/bin/fuzz_$t"
   reg="$repo/tests/fuzz/regressions/$t"
   if [[ -d "$reg" ]] && compgen -G "$reg/*" >/dev/null; then
     echo "fuzz: $t: replaying $(ls "$reg" | wc -l) regression input(s)"
-    "$bin" "$reg"/* >"$build/logs-$t-regressions.log" 2>&1 || {
-      tail -n 40 "$build/logs-$t-regressions.log"
+    "$bin" "$reg"/* >"$build/logs/$t-regressions.log" 2>&1 || {
+      tail -n 40 "$build/logs/$t-regressions.log"
       failed+=("$t (regression)")
     }
   fi
@@ -53,7 +54,6 @@ done
 
 share=$((total / ${#targets[@]}))
 ((share >= 1)) || share=1
-mkdir -p "$build/logs"
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   artifacts="$build/artifacts/$t"

@@ -29,7 +29,8 @@ add_library(demir_fuzz_kernel STATIC
   ${kernel}/src/config/run_config_loader.cpp
   ${kernel}/src/config/staffing.cpp
   ${kernel}/src/mission/mission.cpp
-  ${kernel}/src/psplib/instance.cpp)
+  ${kernel}/src/psplib/instance.cpp
+  ${kernel}/src/psplib/optimum.cpp)
 target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include)
 target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf
   PRIVATE Boost::headers)

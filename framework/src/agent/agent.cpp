@@ -273,6 +273,21 @@ Agent::Commitment* Agent::commitment(int t) {
   return nullptr;
 }
 
+// Whether the robots believed alive and free to join (uncommitted, or on a solo task they
+// would bid from) can fill the task's slots now. An auction that cannot fill them only costs
+// every robot a round of messages, and on big teams these futile rounds dominate.
+bool Agent::staffable_now(int t) const {
+  const auto& robots = beliefs_.snapshot().robots;
+  std::vector<std::string> free;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    if (!robots[r].alive) continue;
+    const int c = robots[r].task;
+    const bool solo = c >= 0 && beliefs_.task(c).coalition.size() <= 1;
+    if (c < 0 || solo || static_cast<int>(r) == beliefs_.snapshot().self) free.push_back(robots[r].id);
+  }
+  return fill(t, {}, free).has_value();
+}
+
 // ---- selection --------------------------------------------------------------------------
 
 void Agent::decide(Outbox& out) {
@@ -290,6 +305,11 @@ void Agent::decide(Outbox& out) {
     dirty_ = true;  // look again once the back-off has passed
     return;
   }
+  // Someone's auction for it is open: bid there (already done on its announce) rather than
+  // start a competing one.
+  for (const auto& [key, h] : heard_)
+    if (h.announce.task == task(d.task).id) return;
+  if (!staffable_now(d.task)) return;  // re-decided when beliefs change (a robot frees up)
   if (cur_) {
     // Task switching: a solo robot yields its task when the new one is cheaper by the margin.
     const double keep = remaining(*cur_), other = cost_from(d.task, state_.pose);

@@ -116,6 +116,7 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, Ou
   auto& h = heard_[{from, a.auction}];
   h.announce = a;
   h.auctioneer = from;
+  h.heard_at = now_;
   // Our own coalition's leader regathers (lost member, reqno up): wait for the newcomers.
   if (auto* c = commitment(t); c && c->leader == from && contains(a.members, id())) {
     c->started = false, c->in_place = false, c->ready_sent = false, c->ready.clear();
@@ -159,6 +160,7 @@ void Agent::on_bid(const std::string& from, const protocol::Bid& b) {
 }
 
 void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& out) {
+  heard_.erase({from, a.auction});  // the auction is closed
   const int t = beliefs_.task_index(a.task);
   if (t < 0 || beliefs_.achieved(t)) return;
   beliefs_.mark_in_execution(t, a.members, a.cost, now_ + a.cost);
@@ -292,6 +294,9 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
   heard_.erase({from, c.auction});
   const int t = beliefs_.task_index(c.task);
   if (t < 0) return;
+  // Nobody could staff it just now: everyone waits a heartbeat before trying it again, or all
+  // idle robots would re-announce it at once.
+  if (c.reason.starts_with("could not fill")) retry_after_[t] = now_ + setup_.config.heartbeat_period;
   for (auto* slot : {&cur_, &next_}) {
     auto& opt = *slot;
     if (opt && opt->auctioneer == from && opt->auction == c.auction && !opt->started) {

@@ -26,6 +26,8 @@ void Agent::heartbeat(Outbox& out) {
   for (std::size_t t = 0; t < setup_.mission->size(); ++t)
     if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
   send("", std::move(s), out);
+  for (auto it = heard_.begin(); it != heard_.end();)
+    it = now_ - it->second.heard_at > setup_.config.failure_timeout ? heard_.erase(it) : std::next(it);
 
   // Retransmissions: awards not yet answered, and Ready not yet followed by Start. Receivers
   // treat repeats idempotently, so a lost message costs one heartbeat period.

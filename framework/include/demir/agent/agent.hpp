@@ -103,6 +103,7 @@ class DEMIR_API Agent {
     protocol::Announce announce;
     std::string auctioneer;
     bool bid{false};
+    double heard_at{0.0};  // s; forgotten after failure_timeout (its award or cancel was lost)
   };
 
   // messages
@@ -151,6 +152,7 @@ class DEMIR_API Agent {
   [[nodiscard]] std::vector<Slot> slots(int task) const;  // with run-time reqno applied
   [[nodiscard]] std::optional<std::vector<std::string>> fill(int task, const std::vector<std::string>& keep,
                                                              const std::vector<std::string>& ranked) const;
+  [[nodiscard]] bool staffable_now(int task) const;
   [[nodiscard]] double cost_from(int task, const Pose2& from) const;
   [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
   [[nodiscard]] double remaining(const Commitment& c) const;

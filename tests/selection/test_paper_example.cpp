@@ -90,6 +90,22 @@ TEST_F(PaperExample, Robot1) {
   EXPECT_EQ(d.critical, (V{B, E, C}));
 }
 
+TEST_F(PaperExample, InactiveTasksFollowEstimatedCompletionTimes) {
+  // r0 executes A and expects to finish at t = 100 (now 0). For r1, A is in execution by others
+  // (not eligible). ECT: C 100 + 2 = 102, E 6 + 1 = 7, F max(102, 7) + 3 = 105, so E now comes
+  // before C although C is earlier in the mission's topological order.
+  auto s = for_robot(1);
+  s.tasks[A].precinfo.state = TaskState::in_execution;
+  s.tasks[A].precinfo.estimated_achievement_time = 100;
+  s.tasks[A].coalition = {0};
+  s.robots[0].task = A;
+  DptssSelector sel;
+  sel.rebuild(s);
+  EXPECT_EQ(sel.rough_schedule(s), (V{B, E, C, F}));
+  s.now = 99;  // A almost done: C 1 + 2 = 3 < E 7
+  EXPECT_EQ(sel.rough_schedule(s), (V{B, C, E, F}));
+}
+
 TEST_F(PaperExample, Robot2) {
   // r2 fits A, B, F. Active by cost: B (2), A (7). ECT: F max(C: start 7, E: start 2) + 1 = 8.
   // L_C = {B}; top B is critical: auction to form B's two-robot coalition.

@@ -137,6 +137,7 @@ std::function<int()> setup(CLI::App& app) {
   auto csv = std::make_shared<std::string>();
   auto time_step = std::make_shared<double>(0.1);
   auto seed = std::make_shared<std::uint64_t>(1);
+  auto max_robots = std::make_shared<int>(0);
   psplib->add_option("DIR", *dir, "Folder of .sm instances, e.g. /work/shared/benchmarks/psplib/j30")->required();
   psplib->add_option("--jobs", *jobs, "Runs in parallel (default 1)");
   psplib->add_option("--limit", *limit, "Only K instances, evenly spread over the sorted set (default: all)");
@@ -145,6 +146,8 @@ std::function<int()> setup(CLI::App& app) {
   psplib->add_option("--csv", *csv, "Also write one row per run: instance,policy,optimum,makespan,deviation,wall_s");
   psplib->add_option("--time-step", *time_step, "Simulation step, s (default 0.1)");
   psplib->add_option("--seed", *seed, "Seed of every run (default 1)");
+  psplib->add_option("--max-robots", *max_robots,
+                     "Only instances whose team (sum of capacities) has at most N robots (default: all)");
 
   return [=]() -> int {
     if (*jobs < 1 || *jobs > 256) throw demir::InputError("--jobs must be 1 to 256");
@@ -154,7 +157,24 @@ std::function<int()> setup(CLI::App& app) {
     for (const auto& p : names)
       if (p != "dptss" && p != "greedy" && p != "random")
         throw demir::InputError("--policies: unknown policy '" + p + "' (dptss, greedy, random)");
-    const auto files = spread(instances(*dir), *limit);
+    // The agents' messages grow with the square of the team, so big teams are slow to simulate:
+    // --max-robots keeps a benchmark short (and says how many instances it left out).
+    std::vector<fs::path> eligible;
+    std::size_t too_big = 0;
+    for (const auto& f : instances(*dir)) {
+      if (*max_robots > 0) {
+        const auto inst = demir::psplib::parse_psplib_file(f.string());
+        int robots = 0;
+        for (const int c : inst.capacities) robots += c;
+        if (robots > *max_robots) {
+          ++too_big;
+          continue;
+        }
+      }
+      eligible.push_back(f);
+    }
+    if (eligible.empty()) throw demir::InputError("no instance of " + *dir + " has at most " + std::to_string(*max_robots) + " robots");
+    const auto files = spread(eligible, *limit);
     const auto optimum = demir::psplib::OptimumTable::parse_file(optimum_file->empty() ? find_optimum(*dir).string() : *optimum_file);
 
     std::vector<Job> work;
@@ -189,6 +209,7 @@ std::function<int()> setup(CLI::App& app) {
     }
 
     bool all_ok = true;
+    if (too_big > 0) std::cout << too_big << " instances with more than " << *max_robots << " robots left out\n";
     std::cout << files.size() << " instances from " << *dir << ", " << *jobs << " job(s), time step " << *time_step
               << " s, seed " << *seed << "\n"
               << std::left << std::setw(8) << "policy" << std::right << std::setw(9) << "achieved" << std::setw(14)

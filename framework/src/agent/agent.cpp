@@ -116,9 +116,9 @@ void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Out
   now_ = now;
   view_.set_now(now);
   for (const auto& m : inbox) {
-    if (m.sender == id() || !beliefs_.first_time(m.sender, m.seq)) continue;
+    if (m.sender == id()) continue;
     const int r = beliefs_.robot_index(m.sender);
-    if (r < 0) continue;  // not of this team
+    if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
     auto& n = beliefs_.news(r);
     n.last_heard = std::max(n.last_heard, now);
     if (n.presumed_failed) {

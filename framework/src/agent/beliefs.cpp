@@ -86,10 +86,16 @@ std::vector<int> Beliefs::mark_failed(int robot) {
   return lost;
 }
 
-bool Beliefs::first_time(const std::string& sender, std::uint64_t seq) {
-  auto& s = seen_[sender];
+bool Beliefs::first_time(int robot, std::uint64_t seq) {
+  if (robot < 0) return false;
+  if (seen_.size() < snap_.robots.size()) seen_.resize(snap_.robots.size());
+  auto& s = seen_[static_cast<std::size_t>(robot)];
   if (seq <= s.floor || s.above.count(seq)) return false;
   s.above.insert(seq);
+  while (s.above.size() > kSeenWindow) {
+    s.floor = *s.above.begin();
+    s.above.erase(s.above.begin());
+  }
   while (!s.above.empty() && *s.above.begin() == s.floor + 1) {
     s.above.erase(s.above.begin());
     ++s.floor;

@@ -56,9 +56,12 @@ class Beliefs {
   // Returns the tasks that lost it.
   std::vector<int> mark_failed(int robot);
 
-  // Duplicate suppression: true the first time (sender, seq) is seen. Reordered messages are
-  // accepted as long as they were never seen before.
-  bool first_time(const std::string& sender, std::uint64_t seq);
+  // Duplicate suppression: true the first time (robot, seq) is seen. Reordered messages are
+  // accepted if never seen and within the last kSeenWindow sequence numbers heard from that
+  // robot; older ones count as duplicates. The window keeps memory bounded: a robot never sees
+  // the unicasts a sender addresses to others, so its record of one sender always has gaps.
+  static constexpr std::size_t kSeenWindow = 1024;
+  bool first_time(int robot, std::uint64_t seq);
 
  private:
   selection::BeliefSnapshot snap_;
@@ -68,7 +71,7 @@ class Beliefs {
     std::uint64_t floor{0};  // every seq <= floor was seen
     std::set<std::uint64_t> above;
   };
-  std::map<std::string, Seen> seen_;
+  std::vector<Seen> seen_;  // by robot index
 };
 
 }  // namespace demir::agent

@@ -1,5 +1,5 @@
-// The paper's scenarios (configs/paper_fig*.yaml) run end to end with the runner on box2d (and
-// ode when built): achieved, and the constraints the figures show hold in the event log.
+// The paper's scenarios (configs/paper_fig*.yaml) run end to end with the runner on box2d and
+// ode (each skipped with a message when its plugin is not built): achieved, and the constraints the figures show hold in the event log.
 #include <demir/config/run_config.hpp>
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/runner.hpp>
@@ -72,13 +72,18 @@ TEST_P(Scenario, Fig2HeavyBoxIsPushedByTwoAtOnce) {
   }
 }
 
-TEST_P(Scenario, Fig1TwentyItemsDeliveredToTheCentre) {
+// Fig. 1 on box2d only: on ode 17 of the 20 items arrive (items knocked away unseen, see
+// docs/task_types.md), so it is not claimed there.
+struct Fig1 : Scenario {};
+
+TEST_P(Fig1, TwentyItemsDeliveredToTheCentre) {
   if (skip()) GTEST_SKIP() << "world '" << GetParam() << "' is not built";
   const auto r = run("paper_fig1");
   ASSERT_TRUE(r.achieved) << r.reason << " (" << r.tasks_achieved << " of " << r.tasks_total << ")";
   EXPECT_EQ(r.tasks_achieved, 20u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, Scenario, ::testing::Values("box2d"));
+INSTANTIATE_TEST_SUITE_P(Worlds, Scenario, ::testing::Values("box2d", "ode"));
+INSTANTIATE_TEST_SUITE_P(Worlds, Fig1, ::testing::Values("box2d"));
 
 }  // namespace

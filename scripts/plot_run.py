@@ -71,6 +71,7 @@ def gantt(events, path):
         if e.get("type") == "robot_failed":
             for r in e.get("robots", []):
                 ax.plot(e["t"], row[r], "kx")
+    ax.set_xlim(left=0)
     ax.set_yticks(range(len(robots)), robots)
     ax.set_xlabel("simulated time (s)")
     ax.set_title("who executed what (green achieved, orange stopped, red failed)")

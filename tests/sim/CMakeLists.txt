@@ -3,12 +3,12 @@
 set(sim_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_dir})
 
-add_executable(test_sim test_end_to_end.cpp test_contingencies.cpp)
+add_executable(test_sim test_end_to_end.cpp test_contingencies.cpp test_cli_run.cpp)
 target_link_libraries(test_sim PRIVATE demir::demir demir_test_support GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_sim PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  DEMIR_SIM_PLUGIN_DIR="${sim_plugin_dir}" DEMIR_SIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  DEMIR_SIM_PLUGIN_DIR="${sim_plugin_dir}" DEMIR_SIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs" DEMIR_CLI="$<TARGET_FILE:demir_cli>")
 demir_warnings(test_sim)
 # The plugins it loads by id must be built first.
-add_dependencies(test_sim test_grow kinematic abstract work travel_time ideal gpr)
+add_dependencies(test_sim test_grow demir_cli kinematic abstract work travel_time ideal gpr)
 gtest_discover_tests(test_sim)

@@ -165,4 +165,45 @@ tasks:
   EXPECT_EQ(achieved[0].robots, std::vector<std::string>{"r1"});
 }
 
+RunConfig switching_config(double margin) {
+  auto cfg = config_from("switching", R"(
+team:
+  - {id: r1, capabilities: [x], start: {position: [1.0, 1.0], heading: 0.0}}
+  - {id: r2, capabilities: [y], start: {position: [4.0, 4.0], heading: 0.0}}
+world: kinematic
+time_limit: 300
+)",
+                         R"(
+mission: {name: switching}
+arena: {size: [5, 5]}
+tasks:
+  - {id: far, type: work, reqcap: [x], relinfo: {duration: 5, location: [4.5, 1.0]}}
+  - {id: gate, type: work, reqcap: [y], relinfo: {duration: 1}}
+  - {id: near, type: work, reqcap: [x], deps: [gate], relinfo: {duration: 5, location: [1.2, 1.0]}}
+)");
+  cfg.agent.switch_margin = margin;
+  return cfg;
+}
+
+TEST(Contingency, RobotYieldsItsTaskForAMuchCheaperOne) {
+  // r1 heads for `far` (~50 s away); at t = 1 `near` (~7 s) becomes active: r1 switches, and
+  // `far`, open again, is auctioned afterwards.
+  const auto r = run_checked(switching_config(0.2), {}, "switching");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  const auto y = of_type(r, "yielded", "far");
+  ASSERT_EQ(y.size(), 1u);
+  EXPECT_EQ(y[0].for_task, "near");
+  EXPECT_LT(y[0].t, 2.0);
+  EXPECT_GE(of_type(r, "awarded", "far").size(), 2u);
+  EXPECT_LT(r.completion_time, 70.0);
+}
+
+TEST(Contingency, SwitchMarginKeepsTheCurrentTask) {
+  // 0.95: the new task must cost under 5 % of what remains; ~7 s against ~50 s is not enough.
+  const auto r = run_checked(switching_config(0.95), {}, "no_switching");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  EXPECT_TRUE(of_type(r, "yielded").empty());
+  EXPECT_GT(r.completion_time, 90.0);
+}
+
 }  // namespace

@@ -18,8 +18,11 @@ class Agent::Costs final : public selection::CostOracle {
   explicit Costs(const Agent& a) : a_(a) {}
   [[nodiscard]] double cost(int task) const override {
     if (a_.cur_ && a_.cur_->task == task) return a_.remaining(*a_.cur_);
+    // Weighing a switch: the alternative is to drop the current task and go from here.
+    if (switching) return a_.cost_from(task, a_.state_.pose);
     return a_.my_cost(task);
   }
+  bool switching{false};
   [[nodiscard]] double join_cost(int task) const override { return a_.cost_from(task, a_.state_.pose); }
 
  private:
@@ -296,7 +299,10 @@ void Agent::decide(Outbox& out) {
   if (cur_ && (cur_->members.size() > 1 || cur_->leader != id())) return;  // coalitions never switch
   dirty_ = false;
   const auto t0 = std::chrono::steady_clock::now();
+  // A solo robot that has not begun its task yet may still switch (see docs/allocation.md).
+  costs_->switching = cur_ && !cur_->started;
   const auto d = setup_.policy->decide(beliefs_.snapshot());
+  costs_->switching = false;
   out.decision_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   using K = selection::DecisionKind;
   if (d.task < 0 || (d.kind != K::auction && d.kind != K::begin_directly)) return;

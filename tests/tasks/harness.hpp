@@ -61,7 +61,13 @@ class Context final : public ExecutionContext {
     refresh();
   }
   [[nodiscard]] const Scenario& scenario() const override { return scenario_; }
-  [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override { return world_.object_pose(id); }
+  // Ground truth, or (stale) what the mission declared, as a camera-less robot's belief stays.
+  [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override {
+    if (!stale_) return world_.object_pose(id);
+    const auto* o = scenario_.object(id);
+    return o ? o->pose : std::nullopt;
+  }
+  void set_stale(bool stale) { stale_ = stale; }
   [[nodiscard]] double now() const override { return world_.time(); }
   [[nodiscard]] const Task& task() const override { return task_; }
   [[nodiscard]] const std::string& self() const override { return spec_.id; }
@@ -81,6 +87,7 @@ class Context final : public ExecutionContext {
   std::vector<std::string> coalition_;
   double dt_;
   const bool* gathered_;
+  bool stale_{false};
   RobotState state_;
 };
 
@@ -101,6 +108,8 @@ class Driver {
     world_->setup(scenario_, team_, seed);
   }
   WorldModel& world() { return *world_; }
+  // Beliefs that never update (no camera anywhere), as in a run of camera-less robots.
+  bool stale_beliefs{false};
   const Scenario& scenario() const { return scenario_; }
 
   // `members`: robot ids (sorted here, as the agents sort coalitions). `on_tick` sees each tick.
@@ -113,6 +122,7 @@ class Driver {
     std::vector<std::unique_ptr<TaskExecution>> ex;
     for (const auto& id : members) {
       ctx.push_back(std::make_unique<Context>(*world_, scenario_, task, *team_.find(id), members, dt_, gather ? &gathered : nullptr));
+      ctx.back()->set_stale(stale_beliefs);
       ex.push_back(type.start(task, *ctx.back()));
     }
     Outcome out;

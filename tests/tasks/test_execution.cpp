@@ -198,6 +198,33 @@ TEST_P(Pushing, OneRobotPushesALightBoxToTheTarget) {
   EXPECT_LE(demir::distance(d.world().object_pose("light")->position, {2.6, 2.2}), 0.05 + 1e-6);
 }
 
+// A camera-less robot's belief never sees the box move: it must track the box from its body.
+// box2d only: on ode the dead-reckoned push stalls short of the target (docs/task_types.md).
+class StalePushing : public Execution {};
+
+TEST_P(StalePushing, WithBeliefsThatNeverUpdateTheBoxStillReachesTheTarget) {
+  demir::Scenario sc;
+  sc.objects = {object("light", "box", {2.0, 2.0}, {0.1, 0.1}, 0.05, 0.3)};
+  auto d = driver(sc, {{robot("a", {{1.6, 1.9}, 0.0}, {"push"})}});
+  d.stale_beliefs = true;
+  const auto out = d.run(*type("push"), task("p", "push", "object: light\ntarget: [2.6, 2.2]"), {"a"}, 90.0);
+  ASSERT_TRUE(out.all_achieved) << out.last.at("a").detail;
+  // Ground truth, not the estimate: the box really is there (dead reckoning within 5 cm).
+  EXPECT_LE(demir::distance(d.world().object_pose("light")->position, {2.6, 2.2}), 0.05 + 0.05)
+      << d.world().object_pose("light")->position.transpose();
+}
+
+TEST_P(Pushing, WithBeliefsThatNeverUpdateDeliverReleasesTheItemInTheZone) {
+  demir::Scenario sc;
+  sc.objects = {object("a", "item", {1.0, 1.0})};
+  sc.zones = {zone("dock", {2.0, 1.6}, {0.3, 0.3})};
+  auto d = driver(sc, {{robot("g", {{0.6, 1.0}, 0.0}, {"gripper"})}});
+  d.stale_beliefs = true;
+  const auto out = d.run(*type("deliver"), task("d", "deliver", "object: a\ntarget: dock"), {"g"}, 90.0);
+  ASSERT_TRUE(out.all_achieved) << out.last.at("g").detail;
+  EXPECT_TRUE(sc.zones[0].contains(d.world().object_pose("a")->position)) << d.world().object_pose("a")->position.transpose();
+}
+
 // The heavy box, as the paper's Fig. 2 has it: two robots move it, one cannot (box2d's friction
 // model is the one tuned for it; ode pushes the light box above).
 class HeavyPushing : public Execution {};
@@ -224,5 +251,6 @@ TEST_P(HeavyPushing, TheHeavyBoxMovesOnlyWithTwoPushingTogether) {
 
 INSTANTIATE_TEST_SUITE_P(Worlds, Pushing, ::testing::Values("box2d", "ode"));
 INSTANTIATE_TEST_SUITE_P(Worlds, HeavyPushing, ::testing::Values("box2d"));
+INSTANTIATE_TEST_SUITE_P(Worlds, StalePushing, ::testing::Values("box2d"));
 
 }  // namespace

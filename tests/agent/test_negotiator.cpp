@@ -43,7 +43,7 @@ struct Fixture {
   std::uint64_t seq{0};
 
   explicit Fixture(std::shared_ptr<TieBreakRule> rule = std::make_shared<Gpr>()) {
-    for (auto [id, n] : {std::pair{"a", 2}, std::pair{"b", 3}}) {
+    for (auto [id, n] : {std::pair{"a", 2}, std::pair{"b", 3}, std::pair{"c", 1}, std::pair{"d", 1}}) {
       Task t;
       t.id = id;
       t.type = "instant";
@@ -189,6 +189,35 @@ TEST(Negotiator, SilentRobotIsPresumedFailedAfterTheTimeout) {
   for (const auto& e : out.events)
     if (e.type == "robot_presumed_failed") presumed.push_back(e.robots.at(0));
   EXPECT_EQ(presumed, std::vector<std::string>{"r1"});
+}
+
+TEST(Negotiator, BusyRobotBidsFromItsCurrentTaskAndQueuesTheAward) {
+  Fixture f;
+  // r1 awards solo task c to r3 (r1 itself not a member): r3 leads it.
+  auto r = replies(f.deliver({f.msg("r1", Award{"c", 1, {"r3"}, 7.0, 1})}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].accept);
+  EXPECT_EQ(f.agent->current_task(), "c");
+  // While busy it still bids for d, flagged busy, counting what remains of c first.
+  const auto out = f.deliver({f.msg("r2", Announce{"d", 1, 1, 9.0, {}, 0.0})});
+  std::vector<Bid> bids;
+  for (const auto& m : out.messages)
+    if (const auto* b = std::get_if<Bid>(&m.message.body)) bids.push_back(*b);
+  ASSERT_EQ(bids.size(), 1u);
+  EXPECT_TRUE(bids[0].busy);
+  EXPECT_DOUBLE_EQ(bids[0].cost, 7.0 + 7.0);
+  // Awarded, it takes d as its next task and keeps doing c.
+  r = replies(f.deliver({f.msg("r2", Award{"d", 1, {"r3"}, 14.0, 1})}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].accept);
+  EXPECT_EQ(f.agent->current_task(), "c");
+  // A third award while one is queued is declined.
+  r = replies(f.deliver({f.msg("r4", Award{"a", 1, {"r3", "r4"}, 5.0, 2})}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].accept);
+  // When c ends, d becomes current.
+  f.deliver({f.msg("r4", Achieved{"c", {"r3"}})});
+  EXPECT_EQ(f.agent->current_task(), "d");
 }
 
 }  // namespace

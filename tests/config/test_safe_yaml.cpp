@@ -141,6 +141,17 @@ TEST(SafeYaml, ReadsAFile) {
   std::filesystem::remove(path);
 }
 
+TEST(SafeYaml, RefusesAFileTooLargeToBeAConfigWithoutReadingIt) {
+  const auto path = std::filesystem::path(testing::TempDir()) / "demir_safe_yaml_huge.yaml";
+  { std::ofstream out(path); }
+  std::filesystem::resize_file(path, 65ull << 20);  // sparse: no 65 MiB written
+  const auto errors = errors_of([&] { (void)load_yaml_file(path.string()); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(std::string(errors[0].what()).rfind(path.string() + ": file too large (68157440 bytes, limit 67108864)", 0), 0u)
+      << errors[0].what();
+  std::filesystem::remove(path);
+}
+
 TEST(SafeYaml, EmptyFileNamesTheFile) {
   const auto path = std::filesystem::path(testing::TempDir()) / "demir_safe_yaml_empty.yaml";
   { std::ofstream out(path); }

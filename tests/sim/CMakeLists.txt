@@ -10,5 +10,5 @@ target_compile_definitions(test_sim PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR
   DEMIR_SIM_PLUGIN_DIR="${sim_plugin_dir}" DEMIR_SIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs" DEMIR_CLI="$<TARGET_FILE:demir_cli>")
 demir_warnings(test_sim)
 # The plugins it loads by id must be built first.
-add_dependencies(test_sim test_grow demir_cli kinematic abstract work travel_time ideal gpr)
+add_dependencies(test_sim test_grow demir_cli kinematic abstract work travel_time ideal zmq_radio gpr)
 gtest_discover_tests(test_sim)

@@ -144,4 +144,18 @@ TEST(EndToEnd, PsplibJ30InstanceIsAchieved) {
   EXPECT_GE(r.completion_time, 43.0 - 1e-9);
 }
 
+TEST(EndToEnd, ZmqRadioWithRangeAndLossAchievesTheMissionDeterministically) {
+  // Real ZeroMQ sockets (inproc): 4 m range, loss growing with distance, 50 ms latency.
+  auto cfg = warmup();
+  cfg.transport.id = "zmq_radio";
+  cfg.transport.params = Params(YAML::Load("{latency: 0.05, loss: 0.05, range: 4.0, loss_at_range: 0.3}"), "test");
+  cfg.agent.auction_deadline = 0.5;
+  const auto a = run_checked(cfg, {}, "zmq_a", 5.0);
+  const auto b = run_checked(cfg, {}, "zmq_b", 5.0);
+  EXPECT_TRUE(a.achieved) << a.reason;
+  EXPECT_GT(a.transport.dropped, 0u);
+  EXPECT_EQ(slurp(std::filesystem::path(DEMIR_SIM_WORK_DIR) / "zmq_a" / "events.jsonl"),
+            slurp(std::filesystem::path(DEMIR_SIM_WORK_DIR) / "zmq_b" / "events.jsonl"));
+}
+
 }  // namespace

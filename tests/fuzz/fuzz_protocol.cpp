@@ -10,6 +10,7 @@
 #include <demir/protocol/codec.hpp>
 
 #include <boost/crc.hpp>
+#include <google/protobuf/stubs/logging.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +44,13 @@ std::string reseal(std::string_view bytes) {
 }
 
 }  // namespace
+
+// libprotobuf logs every string field with invalid UTF-8 to stderr before the parse is refused:
+// hundreds of thousands of lines per minute that slow the fuzzer and hide its own report.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

@@ -1,7 +1,7 @@
 # The runner end to end: real plugins (kinematic, abstract, work, travel-time, ideal, gpr), a
 # scripted transport for contingencies, and a test-only task type whose reqno grows.
 set(sim_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
-demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_dir})
+demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_dir} NO_INSTALL)
 
 add_executable(test_sim test_end_to_end.cpp test_contingencies.cpp test_cli_run.cpp)
 target_link_libraries(test_sim PRIVATE demir::demir demir_test_support GTest::gtest_main)

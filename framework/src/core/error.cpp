@@ -61,8 +61,9 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
       best = c;
     }
   }
-  // A plausible typo: at most a third of the word changed (and at least one edit allowed).
-  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  // A plausible typo: one edit for short words, else up to a third of the word changed. Short
+  // words need the tight bound, or "zz" would "mean" any one-letter id.
+  const std::size_t limit = word.size() <= 3 ? 1 : std::max<std::size_t>(2, word.size() / 3);
   return best_d <= limit ? best : std::string{};
 }
 

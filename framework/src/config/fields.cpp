@@ -10,17 +10,8 @@ namespace {
 std::string unit_text(const char* unit) { return (unit && *unit) ? std::string(" (") + unit + ")" : std::string(); }
 }  // namespace
 
-const char* kind_of(const Params& p) {
-  const YAML::Node& n = p.node();
-  if (!n.IsDefined()) return "nothing";
-  switch (n.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "nothing";
-  }
-}
+const char* kind_of(const Params& p) { return p.kind(); }
+
 
 double positive(const Params& p, const std::string& key, double fallback, const char* unit) {
   const double x = p.number(key, fallback, unit);

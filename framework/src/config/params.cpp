@@ -16,6 +16,7 @@ SourceLocation mark_of(const YAML::Node& n, const std::string& file) {
 }
 
 const char* type_name(const YAML::Node& n) {
+  if (!n.IsDefined()) return "nothing";  // Type() of a missing key's node would throw
   switch (n.Type()) {
     case YAML::NodeType::Null: return "null";
     case YAML::NodeType::Scalar: return "a scalar";
@@ -35,6 +36,7 @@ bool Params::has(const std::string& key) const { return node_.IsMap() && node_[k
 bool Params::empty() const { return !node_.IsDefined() || node_.IsNull() || (node_.size() == 0 && !node_.IsScalar()); }
 bool Params::is_map() const { return node_.IsMap(); }
 bool Params::is_sequence() const { return node_.IsSequence(); }
+const char* Params::kind() const { return type_name(node_); }
 std::size_t Params::size() const { return (node_.IsMap() || node_.IsSequence()) ? node_.size() : 0; }
 
 YAML::Node Params::value(const std::string& key) const {

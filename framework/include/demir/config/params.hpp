@@ -24,6 +24,8 @@ class DEMIR_API Params {
   [[nodiscard]] bool is_map() const;
   [[nodiscard]] bool is_sequence() const;
   [[nodiscard]] std::size_t size() const;
+  // What this node is, for messages: "a mapping", "a list", "a scalar", "null" or "nothing".
+  [[nodiscard]] const char* kind() const;
 
   // Physical quantities: finite, and >= 0 unless `allow_negative`. `unit` only appears in messages.
   [[nodiscard]] double number(const std::string& key, double fallback, const char* unit = "",

@@ -292,6 +292,10 @@ void Agent::on_reply(const std::string& from, const protocol::Reply& r, Outbox& 
 
 void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
   heard_.erase({from, c.auction});
+  // An Award of this auction that arrived in the same round waits in pending_awards_ until
+  // resolve_awards(); the Cancel supersedes it, or we would commit to a coalition that will
+  // never form (and hold the task forever, announcing it as ours in every Status: issue 4).
+  std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == c.auction; });
   const int t = beliefs_.task_index(c.task);
   if (t < 0) return;
   // Nobody could staff it just now: everyone waits a heartbeat before trying it again, or all

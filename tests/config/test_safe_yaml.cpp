@@ -96,6 +96,22 @@ TEST(SafeYaml, RefusesDuplicateKeys) {
   EXPECT_TRUE(has_error(errors, 3, 1, "duplicate key 'seed' (first at line 1, column 1)"));
 }
 
+// Found by fuzzing: an id that is not UTF-8 loaded fine, then protobuf refused every message
+// that named it. Refused at load, with the place.
+TEST(SafeYaml, RefusesTextThatIsNotUtf8) {
+  for (const std::string bad : {"\xff", "r\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    const auto errors = errors_of([&] { (void)load_yaml_string("seed: 1\nname: " + bad + "\n", "u.yaml"); });
+    EXPECT_TRUE(has_error(errors, 2, 7, "not valid UTF-8")) << "bytes of length " << bad.size();
+  }
+  const auto key = errors_of([] { (void)load_yaml_string("seed: 1\nna\xffme: x\n", "u.yaml"); });
+  EXPECT_TRUE(has_error(key, 2, 1, "not valid UTF-8"));
+}
+
+TEST(SafeYaml, AcceptsUtf8Text) {
+  const auto node = load_yaml_string("name: \"Gr\xc3\xbc\xc3\x9f" "e \xe2\x86\x92 \xf0\x9f\xa4\x96\"\n", "u.yaml");
+  EXPECT_EQ(node["name"].as<std::string>(), "Gr\xc3\xbc\xc3\x9f" "e \xe2\x86\x92 \xf0\x9f\xa4\x96");
+}
+
 TEST(SafeYaml, DuplicateKeysInNestedMapsAreFoundToo) {
   const auto errors = errors_of([] { (void)load_yaml_string("a:\n  b: 1\n  c: {x: 1, x: 2}\n", "dup.yaml"); });
   EXPECT_TRUE(has_error(errors, 3, 13, "duplicate key 'x'"));

@@ -25,6 +25,30 @@ constexpr std::uint64_t kMaxExpandedNodes = 1'000'000;
 // A mission or config is kilobytes; refuse anything that cannot be one before reading it whole.
 constexpr std::uintmax_t kMaxFileBytes = 64ull << 20;
 
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  while (i < s.size()) {
+    const unsigned char c = byte(i);
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if ((c & 0xE0) == 0xC0) { n = 1; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { n = 2; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { n = 3; cp = c & 0x07; }
+    else return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size() || (byte(i + k) & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (byte(i + k) & 0x3F);
+    }
+    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8 either.
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
 SourceLocation at(const std::string& file, const YAML::Mark& m) {
   if (m.line < 0) return {file, 0, 0};
   return {file, m.line + 1, m.column + 1};
@@ -95,6 +119,10 @@ class ExpansionGuard final : public YAML::EventHandler {
                                             " nodes once aliases are expanded); refusing a 'billion laughs' document");
   }
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
+    // Ids and names travel in protobuf strings, which must be UTF-8: refuse here, with a
+    // location, rather than have the wire refuse every message of a robot later.
+    if (value && !valid_utf8(*value))
+      throw InputError(at(file_, mark), "text is not valid UTF-8; expected UTF-8 text");
     child(mark, value);
     add(1, mark);
     if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;

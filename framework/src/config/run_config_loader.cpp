@@ -18,7 +18,7 @@ using detail::ErrorList;
 
 const std::vector<std::string> kTopKeys{"name",           "mission",    "team",  "world", "transport", "tie_break",
                                         "selection",      "selection_params", "cost_functions", "task_types",
-                                        "agent",          "seed",       "time_step", "time_limit"};
+                                        "agent",          "distributed", "seed",       "time_step", "time_limit"};
 const std::vector<std::string> kRobotKeys{"id", "capabilities", "capacity", "max_speed", "radius", "start"};
 const std::vector<std::string> kGenerateKeys{"count", "prefix", "capabilities", "capacity", "max_speed", "radius"};
 const std::vector<std::string> kSelections{"dptss", "greedy", "random"};
@@ -252,6 +252,11 @@ RunConfig parse_run_config(const Params& root) {
     }
   });
   read_agent(root, c.agent, errs);
+  errs.attempt([&] {
+    c.distributed = root.child("distributed");
+    if (!c.distributed.empty() && !c.distributed.is_map())
+      c.distributed.fail(std::string("'distributed': expected a mapping, found ") + detail::kind_of(c.distributed));
+  });
   errs.attempt([&] { c.seed = read_seed(root); });
   errs.attempt([&] { c.time_step = detail::positive(root, "time_step", c.time_step, "s"); });
   errs.attempt([&] { c.time_limit = detail::positive(root, "time_limit", c.time_limit, "s"); });

@@ -43,6 +43,9 @@ struct RunConfig {
   std::map<std::string, PluginChoice> cost_functions;  // task type id → cost function override
   std::map<std::string, Params> task_type_params;     // task type id → its parameters
   AgentConfig agent;
+  // `distributed:` as written: read and validated by the distributed tools (demir world/agent),
+  // so the kernel stays ignorant of ZeroMQ. Only "is a mapping" is checked here.
+  Params distributed;
   std::uint64_t seed{1};
   double time_step{0.05};   // s, simulation step
   double time_limit{3600};  // s, simulated

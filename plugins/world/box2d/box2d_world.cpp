@@ -5,6 +5,7 @@
 // is not used here; max torque `max_torque`). Pushing is therefore physical: a robot presses on a box with at most
 // `max_force`, and the box moves only when the pushers together beat its friction.
 #include <demir/control/placement.hpp>
+#include <demir/control/robot_drive.hpp>
 #include <demir/control/robot_model.hpp>
 #include <demir/sdk/register.hpp>
 
@@ -144,22 +145,10 @@ class Box2dWorld final : public demir::WorldModel {
 
   void command(const std::string& id, const demir::RobotCommand& cmd) override {
     Robot& r = robots_[index_of(id)];
-    if (!r.alive) return;
-    auto [v, w] = model_.achievable(cmd, r.spec.max_speed);
-    r.v = v;
-    r.w = w;
-    if (cmd.grip != demir::RobotCommand::Grip::none) {
-      r.grip = cmd.grip;
-      r.grip_object = cmd.grip_object;
-    }
+    r.apply(cmd, model_, r.spec.max_speed);
   }
 
-  void disable(const std::string& id) override {
-    Robot& r = robots_[index_of(id)];
-    r.alive = false;
-    r.v = r.w = 0.0;  // wheels locked: it stays an obstacle, braking with its traction
-    r.grip = demir::RobotCommand::Grip::none;
-  }
+  void disable(const std::string& id) override { robots_[index_of(id)].disable(); }
 
   [[nodiscard]] std::optional<demir::Pose2> object_pose(const std::string& id) const override {
     auto it = object_index_.find(id);
@@ -180,14 +169,11 @@ class Box2dWorld final : public demir::WorldModel {
   }
 
  private:
-  struct Robot {
+  struct Robot : demir::control::RobotDrive {
     demir::RobotSpec spec;
     b2Body* body{nullptr};
     b2Body* driver{nullptr};  // kinematic, moving at the command; the wheels pull toward it
-    double v{0.0}, w{0.0};
-    bool alive{true}, gripper{false}, camera{false};
-    demir::RobotCommand::Grip grip{demir::RobotCommand::Grip::none};
-    std::string grip_object;
+    bool gripper{false}, camera{false};
     int held{-1};
     b2Joint* weld{nullptr};
   };

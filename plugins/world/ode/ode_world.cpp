@@ -6,6 +6,7 @@
 // (yaw rate with `max_torque`; roll and pitch held at zero). Robot-floor contact is frictionless
 // because the motors already are the wheels' grip.
 #include <demir/control/placement.hpp>
+#include <demir/control/robot_drive.hpp>
 #include <demir/control/robot_model.hpp>
 #include <demir/sdk/register.hpp>
 
@@ -183,22 +184,10 @@ class OdeWorld final : public demir::WorldModel {
 
   void command(const std::string& id, const demir::RobotCommand& cmd) override {
     Robot& r = robots_[index_of(id)];
-    if (!r.alive) return;
-    auto [v, w] = model_.achievable(cmd, r.spec.max_speed);
-    r.v = v;
-    r.w = w;
-    if (cmd.grip != demir::RobotCommand::Grip::none) {
-      r.grip = cmd.grip;
-      r.grip_object = cmd.grip_object;
-    }
+    r.apply(cmd, model_, r.spec.max_speed);
   }
 
-  void disable(const std::string& id) override {
-    Robot& r = robots_[index_of(id)];
-    r.alive = false;
-    r.v = r.w = 0.0;  // wheels locked: it stays an obstacle, braking with its traction
-    r.grip = demir::RobotCommand::Grip::none;
-  }
+  void disable(const std::string& id) override { robots_[index_of(id)].disable(); }
 
   [[nodiscard]] std::optional<demir::Pose2> object_pose(const std::string& id) const override {
     auto it = object_index_.find(id);
@@ -219,15 +208,12 @@ class OdeWorld final : public demir::WorldModel {
   }
 
  private:
-  struct Robot {
+  struct Robot : demir::control::RobotDrive {
     demir::RobotSpec spec;
     dBodyID body{nullptr};
     dGeomID geom{nullptr};
     dJointID drive{nullptr}, turn{nullptr}, grip_joint{nullptr};
-    double v{0.0}, w{0.0};
-    bool alive{true}, gripper{false}, camera{false};
-    demir::RobotCommand::Grip grip{demir::RobotCommand::Grip::none};
-    std::string grip_object;
+    bool gripper{false}, camera{false};
     int held{-1};
   };
   struct Object {

@@ -1,7 +1,8 @@
 #pragma once
-// A small driver for task executions: one ExecutionContext per robot over a WorldModel made by
-// the plugin loader, answering object poses from ground truth, and the gathering handshake
-// done as the agents do it (the coalition is in place once every member has said so).
+// A small driver for task executions: one WorldExecutionContext per robot over a WorldModel
+// made by the plugin loader, answering object poses from ground truth, and the gathering
+// handshake done as the agents do it (the coalition is in place once every member has said so).
+#include <demir/execution/world_execution_context.hpp>
 #include <demir/interfaces/task_type.hpp>
 #include <demir/interfaces/world_model.hpp>
 #include <demir/plugin/loader.hpp>
@@ -52,45 +53,6 @@ inline bool has_plugin(PluginLoader& loader, plugin::Kind kind, const std::strin
   return false;
 }
 
-class Context final : public ExecutionContext {
- public:
-  Context(WorldModel& world, const Scenario& scenario, const Task& task, RobotSpec spec, std::vector<std::string> coalition,
-          double dt, const bool* gathered)
-      : world_(world), scenario_(scenario), task_(task), spec_(std::move(spec)), coalition_(std::move(coalition)), dt_(dt),
-        gathered_(gathered) {
-    refresh();
-  }
-  [[nodiscard]] const Scenario& scenario() const override { return scenario_; }
-  // Ground truth, or (stale) what the mission declared, as a camera-less robot's belief stays.
-  [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override {
-    if (!stale_) return world_.object_pose(id);
-    const auto* o = scenario_.object(id);
-    return o ? o->pose : std::nullopt;
-  }
-  void set_stale(bool stale) { stale_ = stale; }
-  [[nodiscard]] double now() const override { return world_.time(); }
-  [[nodiscard]] const Task& task() const override { return task_; }
-  [[nodiscard]] const std::string& self() const override { return spec_.id; }
-  [[nodiscard]] const std::vector<std::string>& coalition() const override { return coalition_; }
-  [[nodiscard]] const RobotSpec& spec() const override { return spec_; }
-  [[nodiscard]] const RobotState& state() const override { return state_; }
-  [[nodiscard]] double dt() const override { return dt_; }
-  void command(const RobotCommand& cmd) override { world_.command(spec_.id, cmd); }
-  [[nodiscard]] bool coalition_in_place() const override { return gathered_ == nullptr || *gathered_; }
-  void refresh() { state_ = world_.robot(spec_.id); }
-
- private:
-  WorldModel& world_;
-  const Scenario& scenario_;
-  const Task& task_;
-  RobotSpec spec_;
-  std::vector<std::string> coalition_;
-  double dt_;
-  const bool* gathered_;
-  bool stale_{false};
-  RobotState state_;
-};
-
 // Runs one task with a coalition until every member reports achieved or failed, or `limit` s.
 struct Outcome {
   std::map<std::string, Progress> last;  // each member's last progress
@@ -118,11 +80,12 @@ class Driver {
               bool gather = true, OnTick on_tick = [](double) {}) {
     std::sort(members.begin(), members.end());
     bool gathered = false;
-    std::vector<std::unique_ptr<Context>> ctx;
+    std::vector<std::unique_ptr<WorldExecutionContext>> ctx;
     std::vector<std::unique_ptr<TaskExecution>> ex;
     for (const auto& id : members) {
-      ctx.push_back(std::make_unique<Context>(*world_, scenario_, task, *team_.find(id), members, dt_, gather ? &gathered : nullptr));
-      ctx.back()->set_stale(stale_beliefs);
+      ctx.push_back(std::make_unique<WorldExecutionContext>(*world_, scenario_, task, *team_.find(id), members, dt_));
+      ctx.back()->set_coalition_in_place(!gather);
+      ctx.back()->set_declared_objects(stale_beliefs);
       ex.push_back(type.start(task, *ctx.back()));
     }
     Outcome out;
@@ -146,6 +109,7 @@ class Driver {
       if (!gathered && std::all_of(members.begin(), members.end(), [&](const std::string& m) { return in_place[m]; })) {
         gathered = true;
         out.gathered_at = world_->time();
+        for (auto& c : ctx) c->set_coalition_in_place(true);
       }
       if (all_done || out.any_failed) break;
       world_->step(dt_);

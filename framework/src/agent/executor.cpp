@@ -4,17 +4,25 @@ namespace demir::agent {
 
 Executor::Executor(const TaskType& type, const Task& task, const RobotSpec& spec, const BeliefView& view,
                    std::vector<std::string> coalition)
-    : type_(type), task_(task), spec_(spec), view_(view), coalition_(std::move(coalition)) {}
+    : type_(type), ctx_(view, task, spec, std::move(coalition), 0.0) {
+  ctx_.set_coalition_in_place(false);  // the agents' handshake says when
+}
 
 Progress Executor::step(const RobotState& state, double dt) {
-  state_ = state;
-  dt_ = dt;
-  cmd_ = RobotCommand{};  // an execution that gives no command stands still
+  ctx_.set_state(state);  // an execution that gives no command stands still
+  ctx_.set_dt(dt);
   if (!exec_) {
-    exec_ = type_.start(task_, *this);
-    if (!exec_) return Progress{Progress::Status::failed, 0.0, 0, "task type returned no execution", false};
+    exec_ = type_.start(ctx_.task(), ctx_);
+    if (!exec_) {
+      Progress p;
+      p.status = Progress::Status::failed;
+      p.detail = "task type returned no execution";
+      return p;
+    }
   }
-  return exec_->step(*this);
+  const Progress p = exec_->step(ctx_);
+  ctx_.change_capacity(p.capacity_delta);
+  return p;
 }
 
 }  // namespace demir::agent

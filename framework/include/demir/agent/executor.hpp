@@ -1,7 +1,9 @@
 #pragma once
 // Runs one robot's share of its current task: TaskType::start, then TaskExecution::step on each
-// tick with an ExecutionContext backed by the agent's beliefs and its own RobotState.
+// tick, with the shared WorldExecutionContext over the agent's beliefs and its own RobotState.
+// It also keeps the robot's consumable capacity as the execution changes it (docs/sdk.md).
 #include <demir/agent/belief_view.hpp>
+#include <demir/execution/world_execution_context.hpp>
 #include <demir/interfaces/task_type.hpp>
 
 #include <memory>
@@ -10,43 +12,31 @@
 
 namespace demir::agent {
 
-class Executor final : public ExecutionContext {
+class Executor final {
  public:
   Executor(const TaskType& type, const Task& task, const RobotSpec& spec, const BeliefView& view,
            std::vector<std::string> coalition);
 
-  // Steps the execution (starting it on the first call); the command it gave is in command().
+  // Steps the execution (starting it on the first call); the command it gave is in
+  // last_command(), and its Progress::capacity_delta is applied to capacity().
   Progress step(const RobotState& state, double dt);
-  void set_coalition(std::vector<std::string> members) { coalition_ = std::move(members); }
-  void set_in_place(bool v) { in_place_ = v; }
-  [[nodiscard]] const RobotCommand& last_command() const { return cmd_; }
+  void set_coalition(std::vector<std::string> members) { ctx_.set_coalition(std::move(members)); }
+  void set_in_place(bool v) { ctx_.set_coalition_in_place(v); }
+  [[nodiscard]] const RobotCommand& last_command() const { return ctx_.last_command(); }
   // The task as this coalition knows it: its slots grow when reqno rises at run time.
-  [[nodiscard]] Task& mutable_task() { return task_; }
+  [[nodiscard]] Task& mutable_task() { return ctx_.mutable_task(); }
 
-  [[nodiscard]] const Scenario& scenario() const override { return view_.scenario(); }
-  [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override { return view_.object_pose(id); }
-  [[nodiscard]] double now() const override { return view_.now(); }
-  [[nodiscard]] bool spatial() const override { return view_.spatial(); }
-  [[nodiscard]] const Task& task() const override { return task_; }
-  [[nodiscard]] const std::string& self() const override { return spec_.id; }
-  [[nodiscard]] const std::vector<std::string>& coalition() const override { return coalition_; }
-  [[nodiscard]] const RobotSpec& spec() const override { return spec_; }
-  [[nodiscard]] const RobotState& state() const override { return state_; }
-  [[nodiscard]] double dt() const override { return dt_; }
-  void command(const RobotCommand& cmd) override { cmd_ = cmd; }
-  [[nodiscard]] bool coalition_in_place() const override { return in_place_; }
+  // The robot's curcs, as the agent believes it before a step; what the execution sees.
+  void set_capacity(double curcs) { ctx_.set_capacity(curcs); }
+  [[nodiscard]] double capacity() const { return ctx_.capacity(); }
+  // The robot's share is done: the task's reqcs is spent. Returns the capacity left.
+  double complete_share() { return ctx_.change_capacity(-ctx_.task().reqcs); }
+  [[nodiscard]] const ExecutionContext& context() const { return ctx_; }
 
  private:
   const TaskType& type_;
-  Task task_;  // a copy: reqno may grow at run time
-  const RobotSpec& spec_;
-  const BeliefView& view_;
-  std::vector<std::string> coalition_;
+  WorldExecutionContext ctx_;
   std::unique_ptr<TaskExecution> exec_;
-  RobotState state_;
-  RobotCommand cmd_;
-  double dt_{0.0};
-  bool in_place_{false};
 };
 
 }  // namespace demir::agent

@@ -33,6 +33,10 @@ class ExecutionContext : public WorldView {
   // Task types do their joint work (counting work time, pushing) only while this is true.
   // Default true: a context that does not gather (a test, a single robot) starts at once.
   [[nodiscard]] virtual bool coalition_in_place() const { return true; }
+  // The robot's consumable capacity left (the paper's curcs), in the units of the team's
+  // `capacity`: what the agent believes, after every task's reqcs it spent and every
+  // Progress::capacity_delta applied. Default: the spec's (full) capacity.
+  [[nodiscard]] virtual double capacity() const { return spec().capacity; }
 };
 
 struct Progress {
@@ -43,6 +47,11 @@ struct Progress {
   // This robot stands where the task begins and waits for (or does) the joint work. Reported
   // on every step from arrival on; see ExecutionContext::coalition_in_place().
   bool in_place{false};
+  // Consumable capacity this step gives back (> 0, e.g. a recharge) or uses up (< 0), on top of
+  // the task's reqcs, which the agent spends itself when the robot's share is done. Reported
+  // once per unit: the agent adds each step's delta to curcs, clamped to [0, spec.capacity];
+  // +infinity fills up, NaN is ignored. See docs/sdk.md (capacity) for why it is here.
+  double capacity_delta{0.0};
 };
 
 // One robot's share of executing a task. Made by the plugin: must not outlive its TaskType.
@@ -52,6 +61,14 @@ class TaskExecution {
   virtual Progress step(ExecutionContext& ctx) = 0;
   // Opaque state for status messages, so a recovering coalition member can resume.
   [[nodiscard]] virtual std::string save() const { return {}; }
+  // The inverse of save(), on a fresh execution (just made by TaskType::start, not yet
+  // stepped): takes up the state `saved` describes, so that save() now returns `saved` and
+  // stepping continues where the saved execution was. False, leaving the execution as it was
+  // started, when the type cannot resume (the default) or `saved` is not a state it wrote.
+  virtual bool restore(const std::string& saved) {
+    (void)saved;
+    return false;
+  }
 };
 
 class DEMIR_API TaskType : public Plugin {

@@ -1,8 +1,9 @@
 #pragma once
 // Executes one task with a coalition on a WorldModel, with no agents and no network: each
-// member gets its own TaskExecution and an ExecutionContext over the world's ground truth, and
+// member gets its own TaskExecution and a WorldExecutionContext over the world's ground truth, and
 // the gathering handshake is done here (all members in place at one tick → true from then on),
 // as the agents do it in a run. What a contract suite needs to drive TaskType::start → step.
+#include <demir/execution/world_execution_context.hpp>
 #include <demir/interfaces/task_type.hpp>
 #include <demir/interfaces/world_model.hpp>
 
@@ -21,40 +22,6 @@ inline void PrintTo(Progress::Status s, std::ostream* os) {
 }  // namespace demir
 
 namespace demir::contract {
-
-class WorldExecutionContext final : public ExecutionContext {
- public:
-  WorldExecutionContext(WorldModel& world, const Scenario& scenario, const Task& task, const RobotSpec& spec,
-                        const std::vector<std::string>& coalition, const bool& in_place, double dt)
-      : world_(world), scenario_(scenario), task_(task), spec_(spec), coalition_(coalition), in_place_(in_place),
-        dt_(dt), spatial_(world.features().spatial) {}
-
-  void refresh() { state_ = world_.robot(spec_.id); }
-
-  [[nodiscard]] const Scenario& scenario() const override { return scenario_; }
-  [[nodiscard]] std::optional<Pose2> object_pose(const std::string& id) const override { return world_.object_pose(id); }
-  [[nodiscard]] double now() const override { return world_.time(); }
-  [[nodiscard]] bool spatial() const override { return spatial_; }
-  [[nodiscard]] const Task& task() const override { return task_; }
-  [[nodiscard]] const std::string& self() const override { return spec_.id; }
-  [[nodiscard]] const std::vector<std::string>& coalition() const override { return coalition_; }
-  [[nodiscard]] const RobotSpec& spec() const override { return spec_; }
-  [[nodiscard]] const RobotState& state() const override { return state_; }
-  [[nodiscard]] double dt() const override { return dt_; }
-  void command(const RobotCommand& cmd) override { world_.command(spec_.id, cmd); }
-  [[nodiscard]] bool coalition_in_place() const override { return in_place_; }
-
- private:
-  WorldModel& world_;
-  const Scenario& scenario_;
-  const Task& task_;
-  const RobotSpec& spec_;
-  const std::vector<std::string>& coalition_;
-  const bool& in_place_;
-  double dt_;
-  bool spatial_;
-  RobotState state_;
-};
 
 // A team that can staff `task`: robots r1..rN, each filling one slot, with the slot's
 // capabilities and whatever the type always requires.
@@ -82,15 +49,13 @@ class CoalitionRun {
   CoalitionRun(const TaskType& type, const Task& task, WorldModel& world, const Scenario& scenario, const Team& team,
                double dt)
       : world_(world), dt_(dt) {
-    for (const auto& r : team.robots) ids_.push_back(r.id);
-    std::sort(ids_.begin(), ids_.end());
-    for (const auto& r : team.robots)
-      members_.push_back({std::make_unique<WorldExecutionContext>(world, scenario, task, r, ids_, in_place_, dt), nullptr,
-                          {}});
-    for (auto& m : members_) {
-      m.ctx->refresh();
-      m.exec = type.start(task, *m.ctx);
+    std::vector<std::string> ids;
+    for (const auto& r : team.robots) ids.push_back(r.id);
+    for (const auto& r : team.robots) {
+      members_.push_back({std::make_unique<WorldExecutionContext>(world, scenario, task, r, ids, dt), nullptr, {}});
+      members_.back().ctx->set_coalition_in_place(false);
     }
+    for (auto& m : members_) m.exec = type.start(task, *m.ctx);
   }
 
   // Members point into this object.
@@ -101,6 +66,15 @@ class CoalitionRun {
     return std::all_of(members_.begin(), members_.end(), [](const Member& m) { return m.exec != nullptr; });
   }
 
+  // Before the first step: each member's fresh execution takes up `saved` (as saved() gave it,
+  // one state per member in the team's order). Whether each member's restore() accepted it.
+  std::vector<bool> restore(const std::vector<std::string>& saved) {
+    std::vector<bool> ok;
+    for (std::size_t k = 0; k < members_.size(); ++k)
+      ok.push_back(k < saved.size() && members_[k].exec->restore(saved[k]));
+    return ok;
+  }
+
   // One tick: every member steps on the state after the last world step, then the world steps.
   // Achieved once every member reports achieved; failed as soon as one does.
   Progress::Status step() {
@@ -108,6 +82,7 @@ class CoalitionRun {
     for (auto& m : members_) {
       m.ctx->refresh();
       m.last = m.exec->step(*m.ctx);
+      m.ctx->change_capacity(m.last.capacity_delta);  // as the agent's executor does
       if (m.last.status == Progress::Status::failed) {
         failed_ = true;
         failed_detail_ = m.last.detail;
@@ -115,7 +90,10 @@ class CoalitionRun {
       all_in_place = all_in_place && (m.last.in_place || m.last.status == Progress::Status::achieved);
       all_achieved = all_achieved && m.last.status == Progress::Status::achieved;
     }
-    if (all_in_place) in_place_ = true;
+    if (all_in_place && !in_place_) {
+      in_place_ = true;
+      for (auto& m : members_) m.ctx->set_coalition_in_place(true);
+    }
     world_.step(dt_);
     if (failed_) return Progress::Status::failed;
     return all_achieved ? Progress::Status::achieved : Progress::Status::running;
@@ -139,6 +117,12 @@ class CoalitionRun {
     for (const auto& m : members_) out.push_back(m.last);
     return out;
   }
+  // Each member's capacity, after every capacity_delta its execution reported.
+  [[nodiscard]] std::vector<double> capacities() const {
+    std::vector<double> out;
+    for (const auto& m : members_) out.push_back(m.ctx->capacity());
+    return out;
+  }
   [[nodiscard]] bool coalition_in_place() const { return in_place_; }
   [[nodiscard]] const std::string& failure() const { return failed_detail_; }
 
@@ -151,7 +135,6 @@ class CoalitionRun {
   WorldModel& world_;
   double dt_;
   bool in_place_{false};
-  std::vector<std::string> ids_;
   std::vector<Member> members_;
   bool failed_{false};
   std::string failed_detail_;

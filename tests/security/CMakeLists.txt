@@ -1,5 +1,15 @@
-# Security of the distributed mode: the run config's `distributed:` section.
+# Security of the distributed mode: the `distributed:` section, CURVE keys and config, the ZAP
+# handler over real tcp loopback sockets.
 add_executable(test_security_config test_distributed_section.cpp)
 target_link_libraries(test_security_config PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(test_security_config)
 gtest_discover_tests(test_security_config)
+
+# tools/distributed/CMakeLists.txt adds the library; this covers a tree where it is not yet.
+if(NOT TARGET demir_zmq_security)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tools/distributed/security ${CMAKE_BINARY_DIR}/tools/distributed/security)
+endif()
+add_executable(test_security test_curve_key.cpp test_curve_config.cpp test_zap.cpp)
+target_link_libraries(test_security PRIVATE demir_zmq_security GTest::gtest_main)
+demir_warnings(test_security)
+gtest_discover_tests(test_security)

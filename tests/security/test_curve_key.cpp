@@ -1,5 +1,6 @@
 // CURVE key files: generation, modes, no silent overwrite, and every bad file refused clearly.
 #include "security/curve_key.hpp"
+#include "security/key_files.hpp"
 #include "temp_dir.hpp"
 
 #include <demir/core/error.hpp>
@@ -8,6 +9,8 @@
 #include <sys/stat.h>
 
 #include <fstream>
+#include <functional>
+#include <set>
 
 namespace {
 
@@ -120,6 +123,67 @@ TEST(CurveKey, BadFilesAreRefusedNamingTheFileAndTheProblem) {
   EXPECT_NE(msg.find((dir / "missing.pub").string() + ": cannot read a key: No such file or directory"), std::string::npos) << msg;
   msg = error_of([&] { (void)load_curve_key(dir.path()); });
   EXPECT_NE(msg.find(": cannot read a key: is a directory"), std::string::npos) << msg;
+}
+
+}  // namespace
+
+namespace {
+
+using demir::distributed::generate_key_files;
+
+std::string all_errors(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const demir::InputErrors& e) {
+    std::string out;
+    for (const auto& x : e.errors()) out += std::string(x.what()) + "\n";
+    return out;
+  }
+  return "";
+}
+
+TEST(KeyFiles, OnePairPerPrincipalInANewPrivateFolder) {
+  REQUIRE_CURVE();
+  TempDir tmp;
+  const fs::path dir = tmp / "keys";
+  const auto written = generate_key_files(dir, {"world", "r1", "r2"}, false);
+  ASSERT_EQ(written.size(), 6u);
+  EXPECT_EQ(written[0], dir / "world.key");
+  EXPECT_EQ(written[5], dir / "r2.pub");
+  EXPECT_EQ(mode_of(dir), 0700u);
+  std::set<std::string> publics;
+  for (const std::string id : {"world", "r1", "r2"}) {
+    EXPECT_EQ(mode_of(dir / (id + ".key")), 0600u);
+    EXPECT_EQ(demir::distributed::public_of(load_curve_key(dir / (id + ".key"))), load_curve_key(dir / (id + ".pub")));
+    publics.insert(load_curve_key(dir / (id + ".pub")).z85());
+  }
+  EXPECT_EQ(publics.size(), 3u);
+}
+
+TEST(KeyFiles, EverythingIsCheckedBeforeAnythingIsWritten) {
+  REQUIRE_CURVE();
+  TempDir tmp;
+  write(tmp / "r2.pub", "mine\n");
+  write(tmp / "world.key", "mine\n");
+  std::string msg = all_errors([&] { (void)generate_key_files(tmp.path(), {"world", "r1", "r2"}, false); });
+  EXPECT_NE(msg.find((tmp / "world.key").string() + ": already exists"), std::string::npos) << msg;
+  EXPECT_NE(msg.find((tmp / "r2.pub").string() + ": already exists"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(tmp / "r1.key")) << "a pair was written although the command was refused";
+  EXPECT_EQ(read(tmp / "r2.pub"), "mine\n");
+
+  msg = all_errors([&] { (void)generate_key_files(tmp.path(), {"r1", "../x", "r1", "", "a b"}, false); });
+  EXPECT_NE(msg.find("'../x' cannot name key files"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'r1' is named twice"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'' cannot name key files"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'a b' cannot name key files"), std::string::npos) << msg;
+  msg = all_errors([&] { (void)generate_key_files(tmp.path(), {}, false); });
+  EXPECT_NE(msg.find("nothing to generate"), std::string::npos) << msg;
+  msg = all_errors([&] { (void)generate_key_files(tmp / "r2.pub", {"r1"}, false); });
+  EXPECT_NE(msg.find("r2.pub: exists and is not a folder"), std::string::npos) << msg;
+
+  generate_key_files(tmp.path(), {"world", "r2"}, true);
+  EXPECT_EQ(demir::distributed::public_of(load_curve_key(tmp / "r2.key")), load_curve_key(tmp / "r2.pub"));
+  EXPECT_EQ(mode_of(tmp / "world.key"), 0600u);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ endif()
 if(NOT TARGET spdlog::spdlog)
   find_package(spdlog REQUIRED)
 endif()
-add_library(demir_zmq_security STATIC curve_key.cpp curve_config.cpp zap_authenticator.cpp curve_socket.cpp)
+add_library(demir_zmq_security STATIC curve_key.cpp curve_config.cpp key_files.cpp zap_authenticator.cpp curve_socket.cpp)
 set_target_properties(demir_zmq_security PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Included as "security/curve_key.hpp".
 target_include_directories(demir_zmq_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

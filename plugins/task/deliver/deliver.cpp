@@ -22,6 +22,7 @@ struct Settings {
   double stuck_time{10.0};
   double approach_gap{0.01};
   int grip_attempts{20};
+  demir::planning::ItemSearchOptions search;
   double speed{0.075};
   double tolerance{0.05};
 };
@@ -32,7 +33,7 @@ class DeliverExecution final : public demir::TaskExecution {
       : object_(task.relinfo.string("object", "")),
         target_(demir::planning::read_target(task.relinfo, "target", ctx.scenario())),
         tolerance_(task.relinfo.number("tolerance", s.tolerance, "m")),
-        grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts),
+        grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts, s.search),
         stuck_(s.stuck_time),
         tracker_(object_),
         item_radius_(item_radius(ctx, object_)) {
@@ -82,17 +83,18 @@ class DeliverExecution final : public demir::TaskExecution {
     }
     if (phase_ == Phase::grip) {
       std::string why;
-      const auto r = grip_.step(ctx, why);
+      const auto r = grip_.step(ctx, item->position, why);
       using R = demir::planning::GripSequence::Result;
       if (r == R::failed) return failed(p, why);
-      if (r != R::approaching) arrived_ = true;
+      if (r == R::gripping || r == R::held) arrived_ = true;
       p.in_place = arrived_;
       if (r == R::held) {
         phase_ = Phase::carry;
         carry_start_ = demir::distance(item->position, target_.point);
       } else {
-        if (stuck_.update(st.pose.position, r == R::approaching, ctx.dt())) return failed(p, "stuck while approaching '" + object_ + "'");
-        p.detail = "fetching '" + object_ + "'";
+        if (stuck_.update(st.pose.position, r == R::approaching || r == R::searching, ctx.dt()))
+          return failed(p, "stuck while approaching '" + object_ + "'");
+        p.detail = r == R::searching ? "searching for '" + object_ + "'" : "fetching '" + object_ + "'";
         return p;
       }
     }
@@ -116,7 +118,8 @@ class DeliverExecution final : public demir::TaskExecution {
 
   [[nodiscard]] std::string save() const override {
     std::ostringstream out;
-    out << "phase=" << static_cast<int>(phase_) << ";arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts();
+    out << "phase=" << static_cast<int>(phase_) << ";arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts()
+        << ";searching=" << (grip_.searching() ? 1 : 0) << ";candidates=" << grip_.candidates_tried();
     return out.str();
   }
 
@@ -161,7 +164,7 @@ class DeliverExecution final : public demir::TaskExecution {
 class Deliver final : public demir::TaskType {
  public:
   explicit Deliver(const demir::Params& params) {
-    params.allow({"stuck_time", "approach_gap", "grip_attempts", "speed", "tolerance"});
+    params.allow({"stuck_time", "approach_gap", "grip_attempts", "search_radius", "search_candidates", "speed", "tolerance"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
     s_.approach_gap = params.number("approach_gap", 0.01, "m");
     s_.speed = params.number("speed", 0.075, "m/s");
@@ -169,6 +172,11 @@ class Deliver final : public demir::TaskType {
     const long n = params.integer("grip_attempts", 20);
     if (n < 1 || n > 10000) params.fail("grip_attempts", "'grip_attempts': must be in 1..10000");
     s_.grip_attempts = static_cast<int>(n);
+    s_.search.radius = params.number("search_radius", 1.0, "m");
+    if (!(s_.search.radius >= 0.0 && s_.search.radius <= 10.0)) params.fail("search_radius", "'search_radius': must be in 0..10 m");
+    const long c = params.integer("search_candidates", 30);
+    if (c < 0 || c > 10000) params.fail("search_candidates", "'search_candidates': must be in 0..10000");
+    s_.search.max_candidates = static_cast<int>(c);
     if (!(s_.stuck_time > 0.0)) params.fail("stuck_time", "'stuck_time': must be > 0 s");
     if (!(s_.speed > 0.0)) params.fail("speed", "'speed': must be > 0 m/s");
     if (!(s_.tolerance > 0.0)) params.fail("tolerance", "'tolerance': must be > 0 m");
@@ -212,7 +220,9 @@ DEMIR_REGISTER_TASK_TYPE(Deliver, "deliver", "1.0.0",
   deliver:
     stuck_time: 10       # s; asked to move but not moving this long: failed (default 10)
     approach_gap: 0.01   # m; gap left between the robot's rim and the item before gripping (default 0.01)
-    grip_attempts: 20    # ticks of closing the gripper before giving up (default 20)
+    grip_attempts: 20    # ticks of closing the gripper at one spot before looking elsewhere (default 20)
+    search_radius: 1.0   # m; an item not within reach where believed is searched for by IR this far around (default 1.0; 0: no search)
+    search_candidates: 30  # IR returns tried with the gripper before the search gives up (default 30)
     speed: 0.075         # m/s; carrying speed assumed by estimated_duration (default 0.075)
     tolerance: 0.05      # m; a point target is reached when the item is this close (default 0.05)
 # a task of this type:

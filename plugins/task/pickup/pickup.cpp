@@ -18,6 +18,7 @@ struct Settings {
   double stuck_time{10.0};
   double approach_gap{0.01};
   int grip_attempts{20};
+  demir::planning::ItemSearchOptions search;
   double grip_time{1.0};
 };
 
@@ -25,7 +26,7 @@ class PickupExecution final : public demir::TaskExecution {
  public:
   PickupExecution(const demir::Task& task, demir::ExecutionContext& ctx, const Settings& s)
       : object_(task.relinfo.string("object", "")),
-        grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts),
+        grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts, s.search),
         stuck_(s.stuck_time) {}
 
   Progress step(demir::ExecutionContext& ctx) override {
@@ -45,10 +46,10 @@ class PickupExecution final : public demir::TaskExecution {
       return p;
     }
     std::string why;
-    const auto r = grip_.step(ctx, why);
+    const auto r = grip_.step(ctx, item ? std::optional<demir::Vec2>(item->position) : std::nullopt, why);
     using R = demir::planning::GripSequence::Result;
     if (r == R::failed) return failed(p, why);
-    if (r != R::approaching) arrived_ = true;
+    if (r == R::gripping || r == R::held) arrived_ = true;
     p.in_place = arrived_;
     if (r == R::held) {
       p.status = Progress::Status::achieved;
@@ -56,17 +57,20 @@ class PickupExecution final : public demir::TaskExecution {
       p.detail = "holding '" + object_ + "'";
       return p;
     }
-    const bool moving = r == R::approaching;
+    const bool moving = r == R::approaching || r == R::searching;
     if (stuck_.update(ctx.state().pose.position, moving, ctx.dt())) return failed(p, "stuck while approaching '" + object_ + "'");
     if (item && start_ && *start_ > 0.0)
       p.fraction = std::clamp(0.9 * (1.0 - demir::distance(ctx.state().pose.position, item->position) / *start_), 0.0, 0.9);
-    p.detail = r == R::approaching ? "approaching '" + object_ + "'" : "gripping '" + object_ + "'";
+    p.detail = r == R::approaching ? "approaching '" + object_ + "'"
+               : r == R::searching ? "searching for '" + object_ + "'"
+                                   : "gripping '" + object_ + "'";
     return p;
   }
 
   [[nodiscard]] std::string save() const override {
     std::ostringstream out;
-    out << "arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts();
+    out << "arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts() << ";searching=" << (grip_.searching() ? 1 : 0)
+        << ";candidates=" << grip_.candidates_tried();
     return out.str();
   }
 
@@ -96,13 +100,18 @@ class PickupExecution final : public demir::TaskExecution {
 class Pickup final : public demir::TaskType {
  public:
   explicit Pickup(const demir::Params& params) {
-    params.allow({"stuck_time", "approach_gap", "grip_attempts", "grip_time"});
+    params.allow({"stuck_time", "approach_gap", "grip_attempts", "search_radius", "search_candidates", "grip_time"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
     s_.approach_gap = params.number("approach_gap", 0.01, "m");
     s_.grip_time = params.number("grip_time", 1.0, "s");
     const long n = params.integer("grip_attempts", 20);
     if (n < 1 || n > 10000) params.fail("grip_attempts", "'grip_attempts': must be in 1..10000");
     s_.grip_attempts = static_cast<int>(n);
+    s_.search.radius = params.number("search_radius", 1.0, "m");
+    if (!(s_.search.radius >= 0.0 && s_.search.radius <= 10.0)) params.fail("search_radius", "'search_radius': must be in 0..10 m");
+    const long c = params.integer("search_candidates", 30);
+    if (c < 0 || c > 10000) params.fail("search_candidates", "'search_candidates': must be in 0..10000");
+    s_.search.max_candidates = static_cast<int>(c);
     if (!(s_.stuck_time > 0.0)) params.fail("stuck_time", "'stuck_time': must be > 0 s");
   }
 
@@ -138,7 +147,9 @@ DEMIR_REGISTER_TASK_TYPE(Pickup, "pickup", "1.0.0", "Table I pick-up: reach an i
   pickup:
     stuck_time: 10       # s; asked to move but not moving this long: failed (default 10)
     approach_gap: 0.01   # m; gap left between the robot's rim and the item before gripping (default 0.01)
-    grip_attempts: 20    # ticks of closing the gripper before giving up (default 20)
+    grip_attempts: 20    # ticks of closing the gripper at one spot before looking elsewhere (default 20)
+    search_radius: 1.0   # m; an item not within reach where believed is searched for by IR this far around (default 1.0; 0: no search)
+    search_candidates: 30  # IR returns tried with the gripper before the search gives up (default 30)
     grip_time: 1.0       # s; estimated duration once at the item (default 1.0)
 # a task of this type:
 #   - id: pick_a

@@ -48,3 +48,16 @@ set_tests_properties(sdk.contract_malformed_fixture PROPERTIES LABELS sdk
   PASS_REGULAR_EXPRESSION "malformed_fixture.yaml:4:[0-9]+: .*invalid")
 add_test(NAME sdk.contract_needs_fixture COMMAND demir_task_type_contract --plugin contract-broken-task --plugin-dir ${broken_dir})
 set_tests_properties(sdk.contract_needs_fixture PROPERTIES LABELS sdk PASS_REGULAR_EXPRESSION "needs --fixture FILE.yaml")
+
+# Consumable capacity through the real agents, with examples/recharge_task's plugin built here
+# against the tree (the installed build of it is sdk.installed_example's).
+set(example_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/example_plugins)
+demir_add_plugin(example_recharge SOURCES ${PROJECT_SOURCE_DIR}/examples/recharge_task/recharge.cpp NO_INSTALL
+                 OUTPUT_DIRECTORY ${example_plugin_dir})
+add_executable(test_capacity test_capacity.cpp)
+target_link_libraries(test_capacity PRIVATE demir::demir GTest::gtest_main)
+target_compile_definitions(test_capacity PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEMIR_EXAMPLE_PLUGIN_DIR="${example_plugin_dir}" DEMIR_CAPACITY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/capacity")
+demir_warnings(test_capacity)
+add_dependencies(test_capacity example_recharge kinematic work travel_time ideal gpr)
+gtest_discover_tests(test_capacity TEST_PREFIX sdk. PROPERTIES LABELS sdk)

@@ -11,6 +11,9 @@ namespace demir::agent {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A task whose reqcs exceeds the consumable capacity left is out of reach: its cost is
+// infinite, so the robot neither selects nor bids for it (docs/dptss.md, capacity).
+bool affordable(const Task& t, double curcs) { return t.reqcs <= curcs; }
 }
 
 class Agent::Costs final : public selection::CostOracle {
@@ -18,6 +21,7 @@ class Agent::Costs final : public selection::CostOracle {
   explicit Costs(const Agent& a) : a_(a) {}
   [[nodiscard]] double cost(int task) const override {
     if (a_.cur_ && a_.cur_->task == task) return a_.remaining(*a_.cur_);
+    if (!affordable(a_.task(task), a_.beliefs_.snapshot().curcs)) return kInf;
     // Weighing a switch: the alternative is to drop the current task and go from here.
     if (switching) return a_.cost_from(task, a_.state_.pose);
     return a_.my_cost(task);
@@ -70,7 +74,10 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
   RobotCommand cmd;
   if (cur_ && cur_->exec) {
     auto& c = *cur_;
+    auto& curcs = beliefs_.snapshot().curcs;
+    c.exec->set_capacity(curcs);
     const Progress p = c.exec->step(state, dt);
+    if (c.exec->capacity() != curcs) curcs = c.exec->capacity(), dirty_ = true;  // Progress::capacity_delta
     cmd = c.exec->last_command();
     const int reqno = beliefs_.task(c.task).reqno;
     if (p.status == Progress::Status::failed) {
@@ -93,6 +100,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
       emit({.type = "task_achieved", .task = task(c.task).id, .robots = c.members}, out);
       send("", protocol::Achieved{task(c.task).id, c.members}, out);
       beliefs_.mark_achieved(c.task);
+      curcs = c.exec->complete_share();  // its reqcs is spent (docs/dptss.md, capacity)
       finish_current(out);
     } else if (p.in_place && !c.in_place) {
       c.in_place = true;
@@ -157,7 +165,12 @@ void Agent::handle(const protocol::Message& m, Outbox& out) {
         else if constexpr (std::is_same_v<T, Ready>) on_ready(from, b, out);
         else if constexpr (std::is_same_v<T, Start>) on_start(from, b);
         else if constexpr (std::is_same_v<T, Stop>) on_stop(from, b);
-        else if constexpr (std::is_same_v<T, Achieved>) on_achieved(b);
+        else if constexpr (std::is_same_v<T, Achieved>) {
+          // A member's share ends with its coalition's task: its reqcs is spent.
+          if (cur_ && cur_->exec && cur_->started && task(cur_->task).id == b.task)
+            beliefs_.snapshot().curcs = cur_->exec->complete_share();
+          on_achieved(b);
+        }
         else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
         else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);
         else if constexpr (std::is_same_v<T, Yield>) on_yield(from, b, out);
@@ -198,6 +211,7 @@ double Agent::remaining(const Commitment& c) const {
 }
 
 double Agent::my_cost(int t) const {
+  if (!affordable(task(t), beliefs_.snapshot().curcs)) return kInf;
   if (!cur_) return cost_from(t, state_.pose);
   return remaining(*cur_) + cost_from(t, final_pose(*cur_));
 }

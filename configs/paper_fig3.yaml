@@ -13,7 +13,12 @@ world:
   id: box2d
   params:
     max_wheel_speed: 20   # rad/s: 0.15 m/s
-transport: ideal
+transport:                # the ZeroMQ radio over a private inproc:// endpoint (docs/transport.md)
+  id: zmq_radio
+  params:
+    range: 4.0            # m: beyond the 2 m x 2 m arena's 2.8 m diagonal, so every robot hears every other
+    loss: 0.0             # probability: nothing lost, so no auction waits for a timeout
+    latency: 0.0          # s: a message is receivable in the instant it is sent, so negotiation completes within one time step
 tie_break: gpr
 selection: dptss
 

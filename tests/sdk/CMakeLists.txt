@@ -1,4 +1,4 @@
-# The SDK as outside authors get it: install this build, build examples/patrol_task against the
+# The SDK as outside authors get it: install this build, build examples/{patrol,recharge}_task against the
 # install alone, and run the installed programs on it. Needs the whole tree built (CI does).
 add_test(NAME sdk.installed_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_sdk_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
@@ -24,6 +24,7 @@ set_tests_properties(sdk.warehouse_example PROPERTIES LABELS sdk TIMEOUT 300
 set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/broken_plugins)
 demir_add_plugin(contract_broken_task SOURCES broken/broken_task_type.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 demir_add_plugin(contract_broken_cost SOURCES broken/broken_cost_function.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
+demir_add_plugin(contract_broken_restore SOURCES broken/broken_restore.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 function(sdk_contract_must_catch suite plugin case)
   add_test(NAME sdk.contract_catches.${case}
     COMMAND ${suite} --plugin ${plugin} --plugin-dir ${broken_dir} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR} ${ARGN}
@@ -36,6 +37,9 @@ foreach(case IN ITEMS RefusesEachInvalidTaskAtItsLocation RefusesUnknownParamete
                       CoalitionAchievesTheValidTaskInTime FailsWhenItsObjectIsRemoved SavedStateIsDeterministic)
   sdk_contract_must_catch(demir_task_type_contract contract-broken-task TaskTypeContract.${case} ${broken_fixture})
 endforeach()
+# A restore() that says yes and takes up nothing, on a type that otherwise keeps the contract.
+sdk_contract_must_catch(demir_task_type_contract contract-broken-restore TaskTypeContract.RestoredStateContinuesToCompletion
+                        --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_restore_fixture.yaml)
 foreach(case IN ITEMS FiniteAndNonNegativeEverywhere NeverFallsFartherAway SameAnswerOnEveryRobot RefusesUnknownParameters)
   sdk_contract_must_catch(demir_cost_function_contract contract-broken-cost CostFunctionContract.${case})
 endforeach()
@@ -61,3 +65,7 @@ target_compile_definitions(test_capacity PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOU
 demir_warnings(test_capacity)
 add_dependencies(test_capacity example_recharge kinematic work travel_time ideal gpr)
 gtest_discover_tests(test_capacity TEST_PREFIX sdk. PROPERTIES LABELS sdk)
+add_test(NAME sdk.recharge_contract
+  COMMAND demir_task_type_contract --plugin recharge --plugin-dir ${example_plugin_dir} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR}
+          --fixture ${PROJECT_SOURCE_DIR}/examples/recharge_task/recharge_fixture.yaml)
+set_tests_properties(sdk.recharge_contract PROPERTIES LABELS sdk)

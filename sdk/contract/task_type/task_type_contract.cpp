@@ -1,8 +1,9 @@
 // Contract every task type must meet, run on a fixture its author writes (task_fixture.hpp):
 // its relinfo checks accept the valid task and refuse each invalid one at FILE:LINE:COL; its
 // default cost function gives sane costs; the valid task is achieved by a coalition on the
-// fixture's world within the time limit; removing the object it works on makes it fail; and
-// what save() reports is deterministic.
+// fixture's world within the time limit; removing the object it works on makes it fail; what
+// save() reports is deterministic; and a state saved mid-execution, restored into a fresh
+// execution, continues to completion.
 #include <demir/interfaces/cost_function.hpp>
 #include <demir/interfaces/task_type.hpp>
 #include <demir/sdk/contract/coalition_run.hpp>
@@ -179,6 +180,57 @@ TEST_F(TaskTypeContract, SavedStateIsDeterministic) {
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "at tick " << i;
   // State that never changes while the task progresses cannot tell anyone where it is.
   EXPECT_NE(a.front(), a.back()) << "save() did not change over the whole execution";
+}
+
+TEST_F(TaskTypeContract, RestoredStateContinuesToCompletion) {
+  // How many ticks a whole run takes, to save at a third and at two thirds of it.
+  std::size_t ticks = 0;
+  {
+    auto w = world();
+    CoalitionRun run(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team, fixture_.time_step);
+    auto s = Progress::Status::running;
+    while (s == Progress::Status::running && w.model->time() < fixture_.time_limit) s = run.step(), ++ticks;
+    ASSERT_EQ(s, Progress::Status::achieved) << "the valid task is not achieved (see CoalitionAchievesTheValidTaskInTime)";
+  }
+  bool any_restored = false;
+  for (const std::size_t at : {ticks / 3, 2 * ticks / 3}) {
+    if (at == 0) continue;
+    SCOPED_TRACE("saved after tick " + std::to_string(at) + " of " + std::to_string(ticks));
+    auto w = world();
+    std::vector<std::string> saved;
+    {
+      CoalitionRun first(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team, fixture_.time_step);
+      for (std::size_t k = 0; k < at; ++k) ASSERT_EQ(first.step(), Progress::Status::running);
+      saved = first.saved();
+    }
+    if (std::all_of(saved.begin(), saved.end(), [](const std::string& x) { return x.empty(); })) continue;
+    // A fresh execution for each member, where the first run left the world, takes up the state.
+    CoalitionRun resumed(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team, fixture_.time_step);
+    ASSERT_TRUE(resumed.started());
+    const auto ok = resumed.restore(saved);
+    if (std::none_of(ok.begin(), ok.end(), [](bool b) { return b; })) {
+      EXPECT_EQ(resumed.saved(), CoalitionRun(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team,
+                                              fixture_.time_step).saved())
+          << "restore() refused the state but changed the execution";
+      continue;
+    }
+    any_restored = true;
+    for (std::size_t m = 0; m < ok.size(); ++m) EXPECT_TRUE(ok[m]) << "member " << m << " refused '" << saved[m] << "'";
+    EXPECT_EQ(resumed.saved(), saved) << "save() after restore() is not the state restored";
+    const double elapsed = w.model->time();
+    const auto status = resumed.run(fixture_.time_limit);
+    EXPECT_EQ(status, Progress::Status::achieved)
+        << "the resumed execution " << (status == Progress::Status::failed ? "failed: " + resumed.failure() : "timed out")
+        << " after " << w.model->time() - elapsed << " s more";
+  }
+  if (!any_restored) GTEST_SKIP() << "restore() accepts no saved state (the type cannot resume)";
+  // Garbage is refused, not taken up.
+  auto w = world();
+  CoalitionRun fresh(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team, fixture_.time_step);
+  const auto before = fresh.saved();
+  const auto ok = fresh.restore(std::vector<std::string>(before.size(), "no such state=\x01;;"));
+  for (std::size_t m = 0; m < ok.size(); ++m) EXPECT_FALSE(ok[m]) << "member " << m << " accepted a malformed state";
+  EXPECT_EQ(fresh.saved(), before) << "a refused restore() changed the execution";
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <demir/control/cover_region.hpp>
 #include <demir/planning/region.hpp>
 #include <demir/planning/stuck_monitor.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -95,6 +96,24 @@ class CleanExecution final : public demir::TaskExecution {
     std::ostringstream out;
     out << "in_place=" << (in_place_ ? 1 : 0) << ";next_waypoint=" << cover_->next_waypoint();
     return out.str();
+  }
+  // The lanes already swept are replayed through the FollowPath (a state at each waypoint
+  // passes it), so the path resumes at the saved waypoint.
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const bool in_place = s.flag("in_place");
+    const auto next = static_cast<std::size_t>(s.count("next_waypoint"));
+    if (!s.ok() || next > cover_->waypoints().size()) return false;
+    auto path = *cover_;
+    for (std::size_t k = 0; k < next && path.next_waypoint() == k; ++k) {
+      demir::RobotState at;
+      at.pose.position = path.waypoints()[k];
+      (void)path.step(at);
+    }
+    if (path.next_waypoint() != next) return false;
+    cover_ = std::move(path);
+    in_place_ = in_place;
+    return true;
   }
 
  private:

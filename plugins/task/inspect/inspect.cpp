@@ -4,6 +4,7 @@
 #include <demir/control/go_to_pose.hpp>
 #include <demir/planning/region.hpp>
 #include <demir/planning/stuck_monitor.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -71,6 +72,14 @@ class InspectExecution final : public demir::TaskExecution {
     out.precision(17);
     out << "in_place=" << (in_place_ ? 1 : 0) << ";dwelled=" << dwelled_;
     return out.str();
+  }
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const bool in_place = s.flag("in_place");
+    const double dwelled = s.number("dwelled");
+    if (!s.ok() || dwelled < 0.0) return false;
+    in_place_ = in_place, dwelled_ = dwelled;
+    return true;
   }
 
  private:

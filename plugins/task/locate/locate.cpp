@@ -5,6 +5,7 @@
 #include <demir/control/placement.hpp>
 #include <demir/planning/stuck_monitor.hpp>
 #include <demir/planning/target.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -70,6 +71,15 @@ class LocateExecution final : public demir::TaskExecution {
     out.precision(17);
     out << "found=" << (found_ ? 1 : 0) << ";start_distance=" << start_.value_or(-1.0);
     return out.str();
+  }
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const bool found = s.flag("found");
+    const double start = s.number("start_distance");
+    if (!s.ok() || (start < 0.0 && start != -1.0)) return false;
+    found_ = found;
+    start_ = start == -1.0 ? std::nullopt : std::optional<double>(start);
+    return true;
   }
 
  private:

@@ -9,6 +9,7 @@
 #include <demir/planning/object_tracker.hpp>
 #include <demir/planning/stuck_monitor.hpp>
 #include <demir/planning/target.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -142,6 +143,15 @@ class PushExecution final : public demir::TaskExecution {
     out.precision(17);
     out << "in_place=" << (in_place_ ? 1 : 0) << ";still=" << pushed_still_;
     return out.str();
+  }
+  // The stall watch restarts from where the box is now (its anchor is not saved).
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const bool in_place = s.flag("in_place");
+    const double still = s.number("still");
+    if (!s.ok() || still < 0.0) return false;
+    in_place_ = in_place, pushed_still_ = still;
+    return true;
   }
 
  private:

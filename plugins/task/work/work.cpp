@@ -1,6 +1,7 @@
 // work: the coalition gathers at an optional location, then works there together for a given
 // time (a PSPLIB job, a cleaning or inspection task). Joint work time is counted only while
 // the agent says the whole coalition is in place (ExecutionContext::coalition_in_place()).
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -58,6 +59,14 @@ class WorkExecution final : public demir::TaskExecution {
     out.precision(17);
     out << "worked=" << worked_ << ";in_place=" << (in_place_ ? 1 : 0);
     return out.str();
+  }
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const double worked = s.number("worked");
+    const bool in_place = s.flag("in_place");
+    if (!s.ok() || worked < 0.0) return false;
+    worked_ = worked, in_place_ = in_place;
+    return true;
   }
 
  private:

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <tuple>
 
 namespace {
 
@@ -72,18 +73,31 @@ TEST_P(Scenario, Fig2HeavyBoxIsPushedByTwoAtOnce) {
   }
 }
 
-// Fig. 1 on box2d only: on ode 17 of the 20 items arrive (items knocked away unseen, see
-// docs/task_types.md), so it is not claimed there.
-struct Fig1 : Scenario {};
+// Fig. 1 on both engines, for three seeds (the robots' random starts): each item must be found
+// and delivered even when a passing robot knocked it away unseen or, on ode, it crept off.
+struct Fig1 : ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 TEST_P(Fig1, TwentyItemsDeliveredToTheCentre) {
-  if (skip()) GTEST_SKIP() << "world '" << GetParam() << "' is not built";
-  const auto r = run("paper_fig1");
+  const auto& [world, seed] = GetParam();
+  demir::PluginLoader loader;
+  const auto& plugins = loader.plugins();
+  if (std::none_of(plugins.begin(), plugins.end(), [&](const auto& r) { return r.kind == demir::plugin::Kind::world_model && r.id == world; }))
+    GTEST_SKIP() << "world '" << world << "' is not built";
+  auto config = demir::load_run_config(std::string(DEMIR_SOURCE_DIR) + "/configs/paper_fig1.yaml");
+  config.world.id = world;
+  config.seed = static_cast<std::uint64_t>(seed);
+  demir::sim::RunOptions options;
+  options.deterministic_summary = true;
+  const auto r = demir::sim::run(config, options, loader);
   ASSERT_TRUE(r.achieved) << r.reason << " (" << r.tasks_achieved << " of " << r.tasks_total << ")";
   EXPECT_EQ(r.tasks_achieved, 20u);
+  for (const auto& e : r.events)
+    if (e.type == "task_achieved") {
+      EXPECT_EQ(e.robots.size(), 1u) << e.task << ": one gripper robot carries an item";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, Scenario, ::testing::Values("box2d", "ode"));
-INSTANTIATE_TEST_SUITE_P(Worlds, Fig1, ::testing::Values("box2d"));
+INSTANTIATE_TEST_SUITE_P(WorldsAndSeeds, Fig1, ::testing::Combine(::testing::Values("box2d", "ode"), ::testing::Values(1, 2, 3)));
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace demir::planning {
 
 struct ItemSearchOptions {
   double radius{1.0};     // m, the spiral's outer radius around the last known position
-  double pitch{0.2};      // m between laps: under twice the side sensors' reach from the centre
+  double pitch{0.25};     // m between laps: under twice the side sensors' reach from the centre (2 × 0.135)
   double speed{0.075};    // m/s, slower than travel, so that the IR sees an item before the bumper does
   int max_candidates{30}; // IR returns tried with the gripper before giving up
   double ir_range{0.1};   // m, the IR sensors' range from the rim (readings below it see something)
@@ -32,6 +32,8 @@ class ItemSearch {
       : scenario_(&scenario), robot_radius_(robot_radius), item_radius_(item_radius), opt_(options) {
     drive.max_speed = std::min(drive.max_speed, opt_.speed);
     drive.tolerance = 0.03;
+    drive.avoid_off_radius = 0.0;  // the waypoints are not targets: steer round whatever is there
+    drive.slow_radius = 0.02;      // nor stops: pass them at speed
     drive_ = drive;
     plan(centre);
   }
@@ -97,7 +99,8 @@ class ItemSearch {
   void plan(Vec2 c) {
     const double margin = robot_radius_ + 0.04;
     const Vec2 A = scenario_->arena;
-    for (double th = 0.0;;) {
+    // From just outside the spot where the grip failed: the robot stands there already.
+    for (double th = 2.0 * M_PI * (robot_radius_ + item_radius_) / opt_.pitch;;) {
       const double r = opt_.pitch * th / (2.0 * M_PI);
       if (r > opt_.radius) break;
       const Vec2 p = c + Vec2{std::cos(th), std::sin(th)} * r;
@@ -130,7 +133,7 @@ class ItemSearch {
       if (scenario_->walls && (hit.x() < kSkin || hit.y() < kSkin || hit.x() > A.x() - kSkin || hit.y() > A.y() - kSkin)) continue;
       if (in_obstacle(hit, kSkin)) continue;
       const Vec2 c = centre_of(s, i, robot_radius_, item_radius_);
-      if (std::any_of(rejected_.begin(), rejected_.end(), [&](const Vec2& r) { return distance(r, c) < 0.04; })) continue;
+      if (std::any_of(rejected_.begin(), rejected_.end(), [&](const Vec2& r) { return distance(r, c) < 0.05; })) continue;
       if (s.proximity[i] < nearest) nearest = s.proximity[i], best = c;
     }
     return best;

@@ -7,6 +7,7 @@
 //   laps: 2                         # times around the route (default 1, >= 1)
 //   watch: crate                    # an object that must stay in place (optional)
 #include <demir/control/go_to_pose.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <cmath>
@@ -103,6 +104,13 @@ class PatrolExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override { return "next=" + std::to_string(next_); }
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const auto next = static_cast<std::size_t>(s.count("next"));
+    if (!s.ok() || next > route_.points.size() * static_cast<std::size_t>(route_.laps)) return false;
+    next_ = next;
+    return true;
+  }
 
  private:
   [[nodiscard]] bool reached(const demir::ExecutionContext& ctx, std::size_t i) const {

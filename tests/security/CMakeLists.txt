@@ -13,3 +13,11 @@ add_executable(test_security test_curve_key.cpp test_curve_config.cpp test_zap.c
 target_link_libraries(test_security PRIVATE demir_zmq_security GTest::gtest_main)
 demir_warnings(test_security)
 gtest_discover_tests(test_security)
+
+# `demir keys generate` as a user runs it.
+add_executable(test_security_cli test_keys_cli.cpp)
+target_link_libraries(test_security_cli PRIVATE demir_zmq_security GTest::gtest_main)
+target_compile_definitions(test_security_cli PRIVATE DEMIR_CLI="$<TARGET_FILE:demir_cli>" DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_security_cli demir_cli)
+demir_warnings(test_security_cli)
+gtest_discover_tests(test_security_cli)

@@ -1,6 +1,8 @@
 #include <demir/comms/frame.hpp>
 #include <demir/core/error.hpp>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -13,22 +15,32 @@ namespace {
 //   8..15 seq (u64)  16..23 time (IEEE-754 f64)  24..27 payload length (u32)
 constexpr char kMagic0 = 'D', kMagic1 = 'R';
 
-void put_u64(char* p, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+// The wire is little-endian: on a little-endian host a field is one memcpy (the codec is on the
+// radio's hot path), elsewhere it is assembled byte by byte.
+constexpr bool kLittle = std::endian::native == std::endian::little;
+
+template <class T>
+void put(char* p, T v) {
+  if constexpr (kLittle) {
+    std::memcpy(p, &v, sizeof v);
+  } else {
+    for (std::size_t i = 0; i < sizeof v; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+  }
 }
-void put_u32(char* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
-}
-std::uint64_t get_u64(const char* p) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(p[i])) << (8 * i);
+template <class T>
+T get(const char* p) {
+  T v = 0;
+  if constexpr (kLittle) {
+    std::memcpy(&v, p, sizeof v);
+  } else {
+    for (std::size_t i = 0; i < sizeof v; ++i) v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
+  }
   return v;
 }
-std::uint32_t get_u32(const char* p) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
-  return v;
-}
+void put_u64(char* p, std::uint64_t v) { put(p, v); }
+void put_u32(char* p, std::uint32_t v) { put(p, v); }
+std::uint64_t get_u64(const char* p) { return get<std::uint64_t>(p); }
+std::uint32_t get_u32(const char* p) { return get<std::uint32_t>(p); }
 
 }  // namespace
 
@@ -38,8 +50,10 @@ void encode(FrameKind kind, std::uint64_t seq, double time, std::string_view fro
     throw InputError("radio frame: robot id longer than " + std::to_string(kMaxRobotIdSize) + " bytes");
   if (payload.size() > 0xFFFFFFFFULL) throw InputError("radio frame: payload above 4 GiB");
   const std::size_t start = out.size();
-  out.resize(start + kFrameHeaderSize);
-  char* h = out.data() + start;
+  // One allocation for the whole frame; growth is geometric, so appending frames stays linear.
+  const std::size_t total = kFrameHeaderSize + from.size() + to.size() + payload.size();
+  if (out.capacity() < start + total) out.reserve(std::max(start + total, 2 * out.capacity()));
+  char h[kFrameHeaderSize];  // appended, not resized into: resize would zero what is then overwritten
   h[0] = kMagic0;
   h[1] = kMagic1;
   h[2] = static_cast<char>(kFrameVersion);
@@ -53,7 +67,7 @@ void encode(FrameKind kind, std::uint64_t seq, double time, std::string_view fro
   std::memcpy(&t, &time, sizeof t);
   put_u64(h + 16, t);
   put_u32(h + 24, static_cast<std::uint32_t>(payload.size()));
-  out.append(from).append(to).append(payload);
+  out.append(h, kFrameHeaderSize).append(from).append(to).append(payload);
 }
 
 void encode(const Frame& f, std::string& out) { encode(f.kind, f.seq, f.time, f.from, f.to, f.payload, out); }

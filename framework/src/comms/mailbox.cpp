@@ -6,25 +6,44 @@ namespace demir::comms {
 
 bool Mailbox::before(const Entry& a, const Entry& b) {
   if (a.at != b.at) return a.at < b.at;
-  if (const int c = a.message.from.compare(b.message.from); c != 0) return c < 0;
+  if (a.rank != b.rank) return a.rank < b.rank;
+  if (a.rank == kByName)
+    if (const int c = a.message.from.compare(b.message.from); c != 0) return c < 0;
   if (a.seq != b.seq) return a.seq < b.seq;
   return a.arrival < b.arrival;
 }
 
-void Mailbox::post(const std::string& receiver, double at, std::uint64_t seq, Envelope message) {
-  Box& box = boxes_[receiver];
-  box.entries.push_back({at, seq, arrivals_++, std::move(message)});
+void Mailbox::post(Box& box, Entry entry) {
+  box.entries.push_back(std::move(entry));
   const std::size_t n = box.entries.size();
   if (box.sorted && n > 1 && before(box.entries[n - 1], box.entries[n - 2])) box.sorted = false;
-  box.earliest = std::min(box.earliest, at);
+  box.earliest = std::min(box.earliest, box.entries.back().at);
   ++pending_;
 }
 
+void Mailbox::post(const std::string& receiver, double at, std::uint64_t seq, Envelope message) {
+  post(boxes_[receiver], Entry{at, kByName, seq, arrivals_++, std::move(message)});
+}
+
+void Mailbox::post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank, Envelope message) {
+  if (receiver >= indexed_.size()) indexed_.resize(receiver + 1);
+  post(indexed_[receiver], Entry{at, sender_rank, seq, arrivals_++, std::move(message)});
+}
+
 std::vector<Envelope> Mailbox::take(const std::string& robot, double now) {
-  std::vector<Envelope> out;
   const auto it = boxes_.find(robot);
-  if (it == boxes_.end() || it->second.earliest > now) return out;
-  Box& box = it->second;
+  if (it == boxes_.end()) return {};
+  return take(it->second, now);
+}
+
+std::vector<Envelope> Mailbox::take(std::uint32_t receiver, double now) {
+  if (receiver >= indexed_.size()) return {};
+  return take(indexed_[receiver], now);
+}
+
+std::vector<Envelope> Mailbox::take(Box& box, double now) {
+  std::vector<Envelope> out;
+  if (box.earliest > now) return out;
   if (!box.sorted) {
     std::sort(box.entries.begin(), box.entries.end(), before);
     box.sorted = true;
@@ -44,12 +63,15 @@ std::optional<double> Mailbox::next() const {
   std::optional<double> best;
   for (const auto& [robot, box] : boxes_)
     if (!box.entries.empty() && (!best || box.earliest < *best)) best = box.earliest;
+  for (const auto& box : indexed_)
+    if (!box.entries.empty() && (!best || box.earliest < *best)) best = box.earliest;
   return best;
 }
 
 std::size_t Mailbox::clear() {
   const std::size_t n = pending_;
   boxes_.clear();
+  indexed_.clear();
   pending_ = 0;
   return n;
 }

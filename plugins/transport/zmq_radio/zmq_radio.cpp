@@ -24,7 +24,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <map>
+#include <string_view>
+#include <vector>
 #include <set>
 #include <unordered_map>
 
@@ -73,6 +74,7 @@ class ZmqRadio final : public demir::Transport {
       params.fail("endpoint", "'endpoint' must start with inproc://, tcp:// or ipc://, got '" + endpoint_ + "'");
     if (!hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0)
       params.fail("endpoint", "an inproc:// endpoint only works within one transport; use tcp:// with 'mode: connect'");
+    private_wire_ = hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0;
     timeout_ = params.number("timeout", 5.0, "s");
     if (timeout_ <= 0.0) params.fail("timeout", "'timeout' must be > 0 s");
   }
@@ -92,9 +94,9 @@ class ZmqRadio final : public demir::Transport {
       if (r.empty() || r.size() > demir::comms::kMaxRobotIdSize || r[0] == '\0')
         throw demir::InputError("transport 'zmq_radio': robot id '" + printable(r) +
                                 "' cannot be a routing identity (1..255 bytes, not starting with a zero byte)");
-    robots_ = robots;
     env_ = &env;
     model_.emplace(radio_, seed);
+    intern(robots);
     context_.emplace(1);
     try {
       if (hosts_hub_) {
@@ -107,9 +109,11 @@ class ZmqRadio final : public demir::Transport {
         bound_ = endpoint_;
       }
       for (const auto& r : local) {
-        if (std::find(robots_.begin(), robots_.end(), r) == robots_.end())
-          throw demir::InputError("transport 'zmq_radio': local robot '" + r + "' is not in the team");
-        Local& l = locals_[r];
+        const auto index = find(r);
+        if (!index) throw demir::InputError("transport 'zmq_radio': local robot '" + r + "' is not in the team");
+        Local& l = locals_[*index];
+        if (l.socket) continue;  // named twice
+        local_order_.push_back(*index);
         l.socket.emplace(*context_, zmq::socket_type::dealer);
         tune(*l.socket);
         l.socket->set(zmq::sockopt::routing_id, r);
@@ -118,6 +122,8 @@ class ZmqRadio final : public demir::Transport {
         demir::comms::encode(FrameKind::hello, 0, 0.0, r, {}, {}, hello);
         l.socket->send(zmq::buffer(hello), zmq::send_flags::none);
       }
+      // Visit local robots in id order, as a map by id did.
+      std::sort(local_order_.begin(), local_order_.end(), [&](auto a, auto b) { return rank_[a] < rank_[b]; });
       open_ = true;
       if (hub_) await_hellos();
     } catch (const zmq::error_t& e) {
@@ -132,9 +138,13 @@ class ZmqRadio final : public demir::Transport {
       ++stats_.dropped;
       return;
     }
-    const auto it = locals_.find(m.from);
-    if (it == locals_.end())
-      throw demir::InputError("transport 'zmq_radio': sender '" + m.from + "' is not a robot attached to this process");
+    // The runner sends a robot's messages back to back: try the previous sender first.
+    if (last_sender_ >= names().size() || names()[last_sender_] != m.from) {
+      const auto index = find(m.from);
+      if (!index || !locals_[*index].socket)
+        throw demir::InputError("transport 'zmq_radio': sender '" + m.from + "' is not a robot attached to this process");
+      last_sender_ = *index;
+    }
     if (m.payload.size() > radio_.max_payload) {
       spdlog::warn("zmq_radio: '{}' sent {} bytes, above max_payload {}; dropped", m.from, m.payload.size(), radio_.max_payload);
       ++stats_.dropped;
@@ -146,9 +156,10 @@ class ZmqRadio final : public demir::Transport {
     }
     ++stats_.sent;
     stats_.bytes_sent += m.payload.size();
-    Local& l = it->second;
+    Local& l = locals_[last_sender_];
     demir::comms::encode(FrameKind::data, l.seq++, env_->now(), m.from, m.to, m.payload, l.out.bytes);
     ++l.out.frames;
+    ++unflushed_;
     // Without a local hub nobody settles this side, so frames leave at once.
     if (!hosts_hub_ || l.out.bytes.size() >= kCoalesce) flush(l);
     // Settling now and then bounds the memory held in socket queues.
@@ -158,7 +169,9 @@ class ZmqRadio final : public demir::Transport {
   std::vector<demir::Envelope> receive(const std::string& robot) override {
     if (!open_) return {};
     settle();
-    auto got = mailbox_.take(robot, env_->now());
+    const auto index = find(robot);
+    if (!index) return {};
+    auto got = mailbox_.take(*index, env_->now());
     stats_.delivered += got.size();
     return got;
   }
@@ -179,7 +192,9 @@ class ZmqRadio final : public demir::Transport {
     if (open_) settle();
     stats_.dropped += mailbox_.clear();
     locals_.clear();  // sockets close here, with linger 0
+    local_order_.clear();
     outbox_.clear();
+    unflushed_ = 0;
     hub_.reset();
     context_.reset();
     hub_expected_ = 0;
@@ -187,10 +202,11 @@ class ZmqRadio final : public demir::Transport {
   }
 
   bool inject_raw(const std::string& robot, const std::string& bytes) override {
-    const auto it = locals_.find(robot);
-    if (!open_ || it == locals_.end()) return false;
-    flush(it->second);  // keep this robot's order on the wire
-    it->second.socket->send(zmq::buffer(bytes), zmq::send_flags::none);
+    const auto index = find(robot);
+    if (!open_ || !index || !locals_[*index].socket) return false;
+    Local& l = locals_[*index];
+    flush(l);  // keep this robot's order on the wire
+    l.socket->send(zmq::buffer(bytes), zmq::send_flags::none);
     if (hosts_hub_) ++hub_expected_;
     return true;
   }
@@ -211,6 +227,41 @@ class ZmqRadio final : public demir::Transport {
     Pending out;                // data frames not yet on the wire
   };
 
+  [[nodiscard]] const std::vector<std::string>& names() const { return ids_; }
+
+  // Robot ids interned to dense indices (the radio model's), and their rank in id order, which
+  // the mailbox uses to order ties between senders as it would by id.
+  void intern(const std::vector<std::string>& robots) {
+    ids_.clear();
+    for (const auto& r : robots)
+      if (model_->intern(r) == ids_.size()) ids_.push_back(r);  // a repeated id keeps its first index
+    by_id_.clear();
+    for (std::uint32_t i = 0; i < ids_.size(); ++i) by_id_.emplace_back(ids_[i], i);
+    std::sort(by_id_.begin(), by_id_.end());
+    rank_.assign(ids_.size(), 0);
+    for (std::uint32_t k = 0; k < by_id_.size(); ++k) rank_[by_id_[k].second] = k;
+    locals_.clear();
+    locals_.resize(ids_.size());
+    outbox_.assign(ids_.size(), Pending{});
+    last_sender_ = static_cast<std::uint32_t>(ids_.size());
+  }
+
+  // Frames come in runs from one sender to one receiver: the last answer is tried first.
+  [[nodiscard]] std::optional<std::uint32_t> find(std::string_view id) const {
+    if (find_hint_ < ids_.size() && ids_[find_hint_] == id) return find_hint_;
+    const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), id,
+                                     [](const auto& entry, std::string_view key) { return entry.first < key; });
+    if (it == by_id_.end() || it->first != id) return std::nullopt;
+    find_hint_ = it->second;
+    return it->second;
+  }
+
+  [[nodiscard]] bool nothing_awaited() const {
+    for (const auto r : local_order_)
+      if (locals_[r].expected > 0) return false;
+    return true;
+  }
+
   static void tune(zmq::socket_t& s) {
     // Unbounded queues: the radio, not the socket, decides what is dropped (see settle()).
     s.set(zmq::sockopt::sndhwm, 0);
@@ -218,24 +269,38 @@ class ZmqRadio final : public demir::Transport {
     s.set(zmq::sockopt::linger, 0);
   }
 
+  // The frames of `out` as a ZeroMQ message that owns their buffer, so the bytes are not copied
+  // once more into the socket. `out` starts again with room for as much.
+  static zmq::message_t adopt(Pending& out) {
+    const std::size_t room = out.bytes.capacity();
+    auto* owned = new std::string(std::move(out.bytes));
+    out.bytes = std::string();
+    out.bytes.reserve(room);
+    out.frames = 0;
+    // Freed by whichever thread releases the message (an I/O thread over tcp): delete is thread-safe.
+    return zmq::message_t(owned->data(), owned->size(), [](void*, void* hint) { delete static_cast<std::string*>(hint); },
+                          owned);
+  }
+
   void flush(Local& l) {
     if (l.out.frames == 0) return;
-    l.socket->send(zmq::buffer(l.out.bytes), zmq::send_flags::none);
+    unflushed_ -= l.out.frames;
+    l.socket->send(adopt(l.out), zmq::send_flags::none);
     if (hosts_hub_) ++hub_expected_;
-    l.out.bytes.clear();
-    l.out.frames = 0;
   }
 
   void flush_hub() {
-    for (auto& [receiver, out] : outbox_) {
+    for (std::uint32_t receiver = 0; receiver < outbox_.size(); ++receiver) {
+      Pending& out = outbox_[receiver];
       if (out.frames == 0) continue;
+      const std::uint64_t frames = out.frames;
       try {
-        hub_->send(zmq::buffer(receiver), zmq::send_flags::sndmore);
-        hub_->send(zmq::buffer(out.bytes), zmq::send_flags::none);
-        if (auto l = locals_.find(receiver); l != locals_.end()) ++l->second.expected;
+        hub_->send(zmq::buffer(names()[receiver]), zmq::send_flags::sndmore);
+        hub_->send(adopt(out), zmq::send_flags::none);
+        if (locals_[receiver].socket) ++locals_[receiver].expected;
       } catch (const zmq::error_t& e) {
         if (e.num() != EHOSTUNREACH) throw;
-        stats_.dropped += out.frames;  // a receiver whose process is not connected (yet)
+        stats_.dropped += frames;  // a receiver whose process is not connected (yet)
       }
       out.bytes.clear();
       out.frames = 0;
@@ -271,7 +336,7 @@ class ZmqRadio final : public demir::Transport {
   // every local robot's hello has reached the hub.
   void await_hellos() {
     std::set<std::string> waiting;
-    for (const auto& [robot, l] : locals_) waiting.insert(robot);
+    for (const auto r : local_order_) waiting.insert(names()[r]);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
     std::vector<zmq::message_t> parts;
     while (!waiting.empty()) {
@@ -302,7 +367,8 @@ class ZmqRadio final : public demir::Transport {
   // One message at the hub: [sender identity][data frames back to back].
   void hub_message(std::vector<zmq::message_t>& parts) {
     const std::string_view identity = parts[0].to_string_view();
-    if (hub_expected_ > 0 && locals_.count(std::string(identity))) --hub_expected_;
+    const auto sender = find(identity);
+    if (hub_expected_ > 0 && sender && locals_[*sender].socket) --hub_expected_;
     if (parts.size() != 2) {
       malformed("hub", identity, "expected one part after the identity, got " + std::to_string(parts.size() - 1));
       return;
@@ -314,11 +380,11 @@ class ZmqRadio final : public demir::Transport {
       const auto f = demir::comms::decode_prefix(rest, radio_.max_payload, why, size);
       if (!f) return malformed("hub", identity, why);  // the rest cannot be delimited
       rest.remove_prefix(size);
-      hub_frame(identity, *f);
+      hub_frame(identity, sender, *f);
     } while (!rest.empty());
   }
 
-  void hub_frame(std::string_view identity, const demir::comms::FrameView& f) {
+  void hub_frame(std::string_view identity, std::optional<std::uint32_t> sender, const demir::comms::FrameView& f) {
     if (f.from != identity)
       return malformed("hub", identity, "sender field '" + printable(f.from) + "' does not match the connection");
     if (f.kind == FrameKind::hello) return;  // a remote robot joining
@@ -329,20 +395,23 @@ class ZmqRadio final : public demir::Transport {
       return malformed("hub", identity, "send time " + std::to_string(f.time) + " s is ahead of the radio's clock (" +
                                             std::to_string(env_->now()) + " s)");
 
-    const std::string from(f.from);
+    if (!sender) {  // a peer that is not in the team: nobody to hear it from
+      ++stats_.dropped;
+      return;
+    }
     receivers_.clear();
     if (f.to.empty()) {
-      for (const auto& r : robots_)
-        if (r != from) receivers_.push_back(r);
-    } else if (std::find(robots_.begin(), robots_.end(), f.to) != robots_.end()) {
-      receivers_.emplace_back(f.to);
+      for (std::uint32_t r = 0; r < names().size(); ++r)
+        if (r != *sender) receivers_.push_back(r);
+    } else if (const auto to = find(f.to)) {
+      receivers_.push_back(*to);
     } else {
       ++stats_.dropped;
       return;
     }
-    const auto out = model_->transmit(from, f.seq, f.time, f.payload.size(), receivers_, *env_);
-    stats_.dropped += out.dropped;
-    for (const auto& c : out.deliveries) {
+    model_->transmit(*sender, f.seq, f.time, f.payload.size(), receivers_, *env_, reach_);
+    stats_.dropped += reach_.dropped;
+    for (const auto& c : reach_.deliveries) {
       Pending& p = outbox_[c.receiver];
       for (int k = 0; k < c.copies; ++k) {
         demir::comms::encode(FrameKind::delivery, f.seq, c.at, f.from, f.to, f.payload, p.bytes);
@@ -353,25 +422,33 @@ class ZmqRadio final : public demir::Transport {
   }
 
   // One message at a robot: [delivery frames back to back].
-  void robot_message(const std::string& robot, Local& l, std::vector<zmq::message_t>& parts) {
+  void robot_message(std::uint32_t robot, Local& l, std::vector<zmq::message_t>& parts) {
     if (l.expected > 0) --l.expected;
-    if (parts.size() != 1) return malformed(robot, "hub", "expected one part, got " + std::to_string(parts.size()));
+    if (parts.size() != 1)
+      return malformed(names()[robot], "hub", "expected one part, got " + std::to_string(parts.size()));
     std::string_view rest = parts[0].to_string_view();
     std::string why;
     do {
       std::size_t size = 0;
       const auto f = demir::comms::decode_prefix(rest, radio_.max_payload, why, size);
-      if (!f) return malformed(robot, "hub", why);
+      if (!f) return malformed(names()[robot], "hub", why);
       rest.remove_prefix(size);
-      if (f->kind != FrameKind::delivery) return malformed(robot, "hub", "a data or hello frame sent to a robot");
-      mailbox_.post(robot, f->time, f->seq, demir::Envelope{std::string(f->from), std::string(f->to), std::string(f->payload)});
+      if (f->kind != FrameKind::delivery) return malformed(names()[robot], "hub", "a data or hello frame sent to a robot");
+      const auto from = find(f->from);
+      if (!from) return malformed(names()[robot], "hub", "a delivery from '" + printable(f->from) + "', not in the team");
+      mailbox_.post(robot, f->time, f->seq, rank_[*from],
+                    demir::Envelope{std::string(f->from), std::string(f->to), std::string(f->payload)});
     } while (!rest.empty());
   }
 
   // Moves everything this process put on the wire through the hub to its receivers.
   void settle() {
     if (!open_) return;
-    for (auto& [robot, l] : locals_) flush(l);
+    // Over a private inproc endpoint only this transport's sockets exist, and every message they
+    // carry is counted: with nothing counted in flight there is nothing to read. (Over tcp or ipc
+    // a peer elsewhere may have sent something, so the sockets are read.)
+    if (private_wire_ && unflushed_ == 0 && hub_expected_ == 0 && nothing_awaited()) return;
+    for (const auto r : local_order_) flush(locals_[r]);
     const auto start = std::chrono::steady_clock::now();
     const auto deadline = start + std::chrono::duration<double>(timeout_);
     std::vector<zmq::message_t> parts;
@@ -385,9 +462,10 @@ class ZmqRadio final : public demir::Transport {
         flush_hub();
       }
       bool waiting = hub_expected_ > 0;
-      for (auto& [robot, l] : locals_) {
+      for (const auto r : local_order_) {
+        Local& l = locals_[r];
         while (read_parts(*l.socket, parts)) {
-          robot_message(robot, l, parts);
+          robot_message(r, l, parts);
           progressed = true;
         }
         waiting = waiting || l.expected > 0;
@@ -398,9 +476,9 @@ class ZmqRadio final : public demir::Transport {
         spdlog::error("zmq_radio: messages still on the wire after {} s; counting them as dropped", timeout_);
         stats_.dropped += hub_expected_;
         hub_expected_ = 0;
-        for (auto& [robot, l] : locals_) {
-          stats_.dropped += l.expected;
-          l.expected = 0;
+        for (const auto r : local_order_) {
+          stats_.dropped += locals_[r].expected;
+          locals_[r].expected = 0;
         }
         return;
       }
@@ -413,25 +491,34 @@ class ZmqRadio final : public demir::Transport {
   void wait_readable() {
     polls_.clear();
     if (hub_) polls_.push_back({hub_->handle(), 0, ZMQ_POLLIN, 0});
-    for (auto& [robot, l] : locals_) polls_.push_back({l.socket->handle(), 0, ZMQ_POLLIN, 0});
+    for (const auto r : local_order_) polls_.push_back({locals_[r].socket->handle(), 0, ZMQ_POLLIN, 0});
     zmq::poll(polls_.data(), polls_.size(), std::chrono::milliseconds(10));
   }
 
   demir::comms::RadioParams radio_;
   std::string endpoint_, bound_;
   bool hosts_hub_{true};
+  bool private_wire_{false};  // inproc, in this transport's own context: no peer but its own sockets
   double timeout_{5.0};
 
   std::optional<zmq::context_t> context_;
   std::optional<zmq::socket_t> hub_;
-  std::map<std::string, Local> locals_;     // ordered: settle() visits robots in a fixed order
-  std::map<std::string, Pending> outbox_;  // hub -> receiver frames not yet on the wire
+  std::vector<std::string> ids_;                                   // by index
+  std::vector<std::pair<std::string, std::uint32_t>> by_id_;       // sorted by id, for find()
+  std::vector<std::uint32_t> rank_;                                // by index: position in id order
+  std::vector<Local> locals_;             // by index; a robot of another process has no socket
+  std::vector<std::uint32_t> local_order_;  // the local robots, in id order: settle() visits them so
+  std::vector<Pending> outbox_;           // by receiver index: hub -> receiver frames not yet on the wire
+  std::uint32_t last_sender_{0};
+  mutable std::uint32_t find_hint_{0};
+  std::uint64_t unflushed_{0};            // data frames encoded but not yet on the wire
   std::vector<zmq::pollitem_t> polls_;
   std::uint64_t hub_expected_{0};  // messages local robots sent that the hub has not read yet
 
   std::optional<demir::comms::RadioModel> model_;
   demir::comms::Mailbox mailbox_;
-  std::vector<std::string> robots_, receivers_;
+  std::vector<std::uint32_t> receivers_;
+  demir::comms::IndexedOutcome reach_;
   const demir::TransportEnvironment* env_{nullptr};
   demir::TransportStats stats_;
   bool open_{false};

@@ -20,13 +20,21 @@ class DEMIR_API Mailbox {
   void post(const std::string& receiver, double at, std::uint64_t seq, Envelope message);
   // Messages for `robot` due by `now`, removed from the box.
   std::vector<Envelope> take(const std::string& robot, double now);
+  // The same by receiver index, for a transport that interned its robots: `sender_rank` must
+  // order senders as their ids do (rank by sorted id), so the release order is the same. A
+  // mailbox is used through one of the two APIs, not both.
+  void post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank, Envelope message);
+  std::vector<Envelope> take(std::uint32_t receiver, double now);
+
   [[nodiscard]] std::optional<double> next() const;  // earliest pending time
   [[nodiscard]] std::size_t pending() const { return pending_; }
   std::size_t clear();  // drops everything, returns how many
 
  private:
+  static constexpr std::uint32_t kByName = std::numeric_limits<std::uint32_t>::max();
   struct Entry {
     double at;
+    std::uint32_t rank;  // sender rank, or kByName: order by the sender's id
     std::uint64_t seq;
     std::uint64_t arrival;  // separates the two copies of a duplicate
     Envelope message;
@@ -37,7 +45,10 @@ class DEMIR_API Mailbox {
     double earliest{std::numeric_limits<double>::infinity()};
   };
   static bool before(const Entry& a, const Entry& b);
+  void post(Box& box, Entry entry);
+  std::vector<Envelope> take(Box& box, double now);
   std::unordered_map<std::string, Box> boxes_;
+  std::vector<Box> indexed_;
   std::uint64_t arrivals_{0};
   std::size_t pending_{0};
 };

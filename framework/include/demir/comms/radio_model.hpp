@@ -31,6 +31,18 @@ struct Outcome {
   std::uint64_t dropped{0};  // copies lost to range, loss or a full queue
 };
 
+// The same by robot index (RadioModel::intern), for transports on their hot path: no string is
+// hashed, compared or copied per message.
+struct IndexedCopy {
+  std::uint32_t receiver{0};
+  double at{0.0};
+  int copies{1};
+};
+struct IndexedOutcome {
+  std::vector<IndexedCopy> deliveries;
+  std::uint64_t dropped{0};
+};
+
 class DEMIR_API RadioModel {
  public:
   RadioModel(RadioParams params, std::uint64_t seed);
@@ -40,6 +52,14 @@ class DEMIR_API RadioModel {
   // broadcast). Positions are read from `env` at this call.
   Outcome transmit(const std::string& sender, std::uint64_t seq, double sent_at, std::size_t bytes,
                    const std::vector<std::string>& receivers, const TransportEnvironment& env);
+
+  // The index of `robot`, given on its first mention and fixed from then on. Decisions are the
+  // same whichever API names the robots (draws hash the names, not the indices).
+  std::uint32_t intern(const std::string& robot);
+  [[nodiscard]] const std::string& name(std::uint32_t robot) const { return names_[robot]; }
+  // transmit() by index; `out` is cleared and refilled, so its storage is reused.
+  void transmit(std::uint32_t sender, std::uint64_t seq, double sent_at, std::size_t bytes,
+                const std::vector<std::uint32_t>& receivers, const TransportEnvironment& env, IndexedOutcome& out);
 
   [[nodiscard]] const RadioParams& params() const { return params_; }
 
@@ -52,11 +72,17 @@ class DEMIR_API RadioModel {
     double busy_until{0.0};                          // s, when the air is free again
     std::deque<std::pair<double, std::size_t>> air;  // (finish time, bytes) not yet on air
     std::size_t queued{0};                           // bytes in `air`
-    std::unordered_map<std::string, double> last;    // receiver -> last delivery time
+    std::vector<double> last;                        // by receiver index: last delivery time
   };
+  [[nodiscard]] double draw(std::uint32_t sender, std::uint64_t seq, std::uint32_t receiver, std::uint32_t purpose) const;
   RadioParams params_;
   std::uint64_t seed_;
-  std::unordered_map<std::string, Sender> senders_;
+  std::vector<std::string> names_;             // by index
+  std::vector<std::uint64_t> name_hashes_;     // FNV-1a of each name, for the draws
+  std::unordered_map<std::string, std::uint32_t> index_;
+  std::vector<Sender> senders_;                // by index
+  std::vector<std::uint32_t> scratch_;         // receivers of a by-name transmit
+  IndexedOutcome scratch_out_;
 };
 
 }  // namespace demir::comms

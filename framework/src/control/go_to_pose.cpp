@@ -53,8 +53,14 @@ RobotCommand GoToPose::step(const RobotState& s) {
         cmd.angular = std::clamp((1.0 - front) * cmd.angular + front * away * opt_.avoid_gain, -opt_.max_turn, opt_.max_turn);
         cmd.linear *= 1.0 - front;
       }
-      if (cmd.angular > 0) cmd.angular *= 1.0 - side_left;
-      if (cmd.angular < 0) cmd.angular *= 1.0 - side_right;
+      // Turning (nearly) in place sweeps nothing with a round body: only a robot that moves on is
+      // kept from turning into what is beside it. Without this, a robot between two items (or an
+      // item and a wall) with its goal behind could never turn round.
+      const bool in_place = cmd.linear < 0.1 * opt_.max_speed;
+      if (!in_place) {
+        if (cmd.angular > 0) cmd.angular *= 1.0 - side_left;
+        if (cmd.angular < 0) cmd.angular *= 1.0 - side_right;
+      }
     }
     return cmd;
   }

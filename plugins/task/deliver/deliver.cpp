@@ -34,7 +34,7 @@ class DeliverExecution final : public demir::TaskExecution {
         target_(demir::planning::read_target(task.relinfo, "target", ctx.scenario())),
         tolerance_(task.relinfo.number("tolerance", s.tolerance, "m")),
         grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts, s.search),
-        stuck_(s.stuck_time),
+        stuck_(s.stuck_time, 0.03),  // 3 cm: a robot crawling at 1 mm/s behind what it pushes is stuck too
         tracker_(object_),
         item_radius_(item_radius(ctx, object_)) {
     auto o = drive(ctx);

@@ -27,7 +27,7 @@ class PickupExecution final : public demir::TaskExecution {
   PickupExecution(const demir::Task& task, demir::ExecutionContext& ctx, const Settings& s)
       : object_(task.relinfo.string("object", "")),
         grip_(object_, item_radius(ctx, object_), drive(ctx), s.approach_gap, s.grip_attempts, s.search),
-        stuck_(s.stuck_time) {}
+        stuck_(s.stuck_time, 0.03) {}  // 3 cm: crawling at 1 mm/s is stuck too
 
   Progress step(demir::ExecutionContext& ctx) override {
     Progress p;

@@ -152,7 +152,11 @@ TEST(Zap, UserIdNamesTheKeysOwnerWhateverTheRoutingIdClaims) {
   auto parts = world.receive(5000ms);
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].to_string(), "r2");
-  EXPECT_EQ(demir::distributed::user_id(parts[1]), std::optional<std::string>("r1"));
+  const auto owner = demir::distributed::user_id(parts[1]);
+  EXPECT_EQ(owner, std::optional<std::string>("r1"));
+  EXPECT_EQ(demir::distributed::identity_error(owner, "r2"), "robot 'r2' claimed, but this connection's CURVE key is robot 'r1''s");
+  EXPECT_EQ(demir::distributed::identity_error(owner, "r1"), "");
+  EXPECT_EQ(demir::distributed::identity_error(std::nullopt, "r1"), "robot 'r1' claimed, but this connection's CURVE key is no robot's");
 }
 
 TEST(Zap, WithoutCurveAMessageHasNoUserId) {

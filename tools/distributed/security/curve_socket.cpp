@@ -22,4 +22,10 @@ std::optional<std::string> user_id(const zmq::message_t& message) {
   return std::string(v);
 }
 
+std::string identity_error(const std::optional<std::string>& key_owner, const std::string& claimed) {
+  if (key_owner == claimed) return "";
+  return "robot '" + claimed + "' claimed, but this connection's CURVE key is " +
+         (key_owner ? "robot '" + *key_owner + "''s" : std::string("no robot's"));
+}
+
 }  // namespace demir::distributed

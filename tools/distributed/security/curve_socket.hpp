@@ -28,4 +28,9 @@ inline void apply_client(zmq::socket_t& socket, const AgentCurve& curve) {
 // content part: the routing-id part is made by the ROUTER and carries no metadata.
 [[nodiscard]] std::optional<std::string> user_id(const zmq::message_t& message);
 
+// The world's identity check when CURVE is on: "" when a frame claiming robot `claimed` came on a
+// connection whose key belongs to it (`key_owner` = user_id() of the frame), else why it is
+// refused (the caller counts it as spoofed).
+[[nodiscard]] std::string identity_error(const std::optional<std::string>& key_owner, const std::string& claimed);
+
 }  // namespace demir::distributed

@@ -87,19 +87,25 @@ std::vector<int> Beliefs::mark_failed(int robot) {
 }
 
 bool Beliefs::first_time(int robot, std::uint64_t seq) {
-  if (robot < 0) return false;
+  if (robot < 0 || seq == 0) return false;
   if (seen_.size() < snap_.robots.size()) seen_.resize(snap_.robots.size());
   auto& s = seen_[static_cast<std::size_t>(robot)];
-  if (seq <= s.floor || s.above.count(seq)) return false;
-  s.above.insert(seq);
-  while (s.above.size() > kSeenWindow) {
-    s.floor = *s.above.begin();
-    s.above.erase(s.above.begin());
+  auto bit = [&s](std::uint64_t q) -> std::uint64_t& { return s.bits[(q % kSeenWindow) / 64]; };
+  auto mask = [](std::uint64_t q) { return std::uint64_t{1} << (q % 64); };
+  if (seq + kSeenWindow <= s.top) return false;  // older than the window: treated as seen
+  if (seq > s.top) {
+    // Slide the window: the slots of top+1 .. seq now stand for new numbers, none seen yet.
+    if (seq - s.top >= kSeenWindow) {
+      s.bits.fill(0);
+    } else {
+      for (std::uint64_t q = s.top + 1; q < seq; ++q) bit(q) &= ~mask(q);
+    }
+    s.top = seq;
+    bit(seq) |= mask(seq);
+    return true;
   }
-  while (!s.above.empty() && *s.above.begin() == s.floor + 1) {
-    s.above.erase(s.above.begin());
-    ++s.floor;
-  }
+  if (bit(seq) & mask(seq)) return false;
+  bit(seq) |= mask(seq);
   return true;
 }
 

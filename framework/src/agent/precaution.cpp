@@ -12,20 +12,39 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 }
 }  // namespace
 
+void Agent::note_commitment() {
+  StatusKey k;
+  if (cur_) k = {cur_->task, cur_->started, beliefs_.task(cur_->task).reqno, cur_->members};
+  if (k == status_key_) return;
+  status_key_ = std::move(k);
+  status_due_ = true;
+}
+
+// Delta statuses: a Status goes out at a heartbeat only when the commitment changed since the
+// last one (task, started, reqno, coalition), when a robot presumed failed was heard again, or
+// as a keepalive when this robot has broadcast nothing for a third of failure_timeout (any
+// message proves it alive, and a third lets one keepalive be lost without a false presumption).
+// A robot idle or busy without change costs the team nothing between keepalives: with periodic
+// statuses every robot reached every other one each heartbeat, n^2 deliveries a period.
 void Agent::heartbeat(Outbox& out) {
   next_heartbeat_ = now_ + setup_.config.heartbeat_period;
-  protocol::Status s;
-  s.x = state_.pose.position.x(), s.y = state_.pose.position.y(), s.heading = state_.pose.heading;
-  if (cur_) {
-    s.task = task(cur_->task).id;
-    s.executing = cur_->started;
-    const auto& b = beliefs_.task(cur_->task);
-    s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
-                       cur_->cost, b.reqno, cur_->members});
+  note_commitment();
+  const double keepalive = std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
+  if (periodic_status_ || status_due_ || now_ - last_broadcast_ >= keepalive - 1e-9) {
+    status_due_ = false;
+    protocol::Status s;
+    s.x = state_.pose.position.x(), s.y = state_.pose.position.y(), s.heading = state_.pose.heading;
+    if (cur_) {
+      s.task = task(cur_->task).id;
+      s.executing = cur_->started;
+      const auto& b = beliefs_.task(cur_->task);
+      s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
+                         cur_->cost, b.reqno, cur_->members});
+    }
+    for (std::size_t t = 0; t < setup_.mission->size(); ++t)
+      if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
+    send("", std::move(s), out);
   }
-  for (std::size_t t = 0; t < setup_.mission->size(); ++t)
-    if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
-  send("", std::move(s), out);
   for (auto it = heard_.begin(); it != heard_.end();)
     it = now_ - it->second.heard_at > setup_.config.failure_timeout ? heard_.erase(it) : std::next(it);
 

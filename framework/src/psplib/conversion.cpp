@@ -1,5 +1,7 @@
 #include <demir/psplib/conversion.hpp>
 
+#include <demir/core/error.hpp>
+
 #include <charconv>
 #include <set>
 #include <sstream>
@@ -120,8 +122,11 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
     << "selection: " << options.selection << "\n"
     << "world: {id: abstract}\n"
     << "transport: {id: ideal}\n"
-    << "tie_break: {id: gpr}\n"
-    << "team:\n";
+    << "tie_break: {id: gpr}\n";
+  if (options.traffic == "legacy") y << "agent: {statuses: periodic, defer_announce: false}\n";
+  else if (options.traffic == "lean") y << "agent: {statuses: delta, defer_announce: true}\n";
+  else throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
+  y << "team:\n";
   for (const auto& r : c.team.robots) y << "  - {id: " << r.id << ", capabilities: [" << r.capabilities[0] << "]}\n";
   y << "mission:\n"
     << "  mission: {name: " << inst.name << ", description: \"" << c.mission.description << "\"}\n"

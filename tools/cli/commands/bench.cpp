@@ -82,7 +82,7 @@ std::vector<fs::path> spread(const std::vector<fs::path>& all, std::size_t k) {
 }
 
 Outcome run_one(const Job& job, const demir::psplib::OptimumTable& optimum, demir::PluginLoader& loader,
-                double time_step, std::uint64_t seed) {
+                double time_step, std::uint64_t seed, const std::string& traffic) {
   Outcome o;
   o.policy = job.policy;
   const auto t0 = std::chrono::steady_clock::now();
@@ -94,6 +94,7 @@ Outcome run_one(const Job& job, const demir::psplib::OptimumTable& optimum, demi
     opt.selection = job.policy;
     opt.time_step = time_step;
     opt.seed = seed;
+    opt.traffic = traffic;
     const std::string name = (job.file.parent_path() / (inst.name + ".yaml")).string();
     const auto cfg = demir::parse_run_config(
         demir::Params(demir::load_yaml_string(demir::psplib::run_config_yaml(inst, opt), name), name));
@@ -138,6 +139,7 @@ std::function<int()> setup(CLI::App& app) {
   auto time_step = std::make_shared<double>(0.1);
   auto seed = std::make_shared<std::uint64_t>(1);
   auto max_robots = std::make_shared<int>(0);
+  auto traffic = std::make_shared<std::string>("lean");
   psplib->add_option("DIR", *dir, "Folder of .sm instances, e.g. /work/shared/benchmarks/psplib/j30")->required();
   psplib->add_option("--jobs", *jobs, "Runs in parallel (default 1)");
   psplib->add_option("--limit", *limit, "Only K instances, evenly spread over the sorted set (default: all)");
@@ -146,12 +148,14 @@ std::function<int()> setup(CLI::App& app) {
   psplib->add_option("--csv", *csv, "Also write one row per run: instance,policy,optimum,makespan,deviation,wall_s");
   psplib->add_option("--time-step", *time_step, "Simulation step, s (default 0.1)");
   psplib->add_option("--seed", *seed, "Seed of every run (default 1)");
+  psplib->add_option("--traffic", *traffic, "lean | legacy: the agents' status and announce rules (default lean)");
   psplib->add_option("--max-robots", *max_robots,
                      "Only instances whose team (sum of capacities) has at most N robots (default: all)");
 
   return [=]() -> int {
     if (*jobs < 1 || *jobs > 256) throw demir::InputError("--jobs must be 1 to 256");
     if (!(*time_step > 0)) throw demir::InputError("--time-step must be > 0 s");
+    if (*traffic != "lean" && *traffic != "legacy") throw demir::InputError("--traffic: expected lean or legacy");
     const auto names = split_list(*policies);
     if (names.empty()) throw demir::InputError("--policies: expected at least one of dptss, greedy, random");
     for (const auto& p : names)
@@ -187,7 +191,7 @@ std::function<int()> setup(CLI::App& app) {
     auto worker = [&] {
       demir::PluginLoader loader;  // one per thread: runs share nothing
       for (std::size_t i; (i = next++) < work.size();) {
-        results[i] = run_one(work[i], optimum, loader, *time_step, *seed);
+        results[i] = run_one(work[i], optimum, loader, *time_step, *seed, *traffic);
         const std::lock_guard<std::mutex> lock(print);
         std::cerr << "\r" << ++done << "/" << work.size() << " runs" << std::flush;
       }
@@ -211,7 +215,7 @@ std::function<int()> setup(CLI::App& app) {
     bool all_ok = true;
     if (too_big > 0) std::cout << too_big << " instances with more than " << *max_robots << " robots left out\n";
     std::cout << files.size() << " instances from " << *dir << ", " << *jobs << " job(s), time step " << *time_step
-              << " s, seed " << *seed << "\n"
+              << " s, seed " << *seed << ", traffic " << *traffic << "\n"
               << std::left << std::setw(8) << "policy" << std::right << std::setw(9) << "achieved" << std::setw(14)
               << "mean dev %" << std::setw(12) << "max dev %" << std::setw(10) << "worst" << std::setw(15)
               << "mean makespan" << std::setw(12) << "wall s" << "\n";

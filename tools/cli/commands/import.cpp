@@ -23,6 +23,8 @@ std::function<int()> setup(CLI::App& app) {
   psplib->add_option("--time-step", opt->time_step, "Simulation step, s (default 0.1; one period = 1 s)");
   psplib->add_option("--time-limit", opt->time_limit, "Simulated time limit, s (default: 10 x the horizon)");
   psplib->add_option("--selection", opt->selection, "dptss | greedy | random (default dptss)");
+  opt->traffic = "lean";
+  psplib->add_option("--traffic", opt->traffic, "lean | legacy: the agents' status and announce rules (default lean)");
 
   return [=]() -> int {
     if (!(opt->time_step > 0)) throw demir::InputError("--time-step must be > 0 s");

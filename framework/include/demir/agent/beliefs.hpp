@@ -6,10 +6,10 @@
 #include <demir/core/geometry.hpp>
 #include <demir/selection/belief_snapshot.hpp>
 
+#include <array>
 #include <cstdint>
-#include <map>
-#include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace demir::agent {
@@ -57,19 +57,21 @@ class Beliefs {
   std::vector<int> mark_failed(int robot);
 
   // Duplicate suppression: true the first time (robot, seq) is seen. Reordered messages are
-  // accepted if never seen and within the last kSeenWindow sequence numbers heard from that
-  // robot; older ones count as duplicates. The window keeps memory bounded: a robot never sees
-  // the unicasts a sender addresses to others, so its record of one sender always has gaps.
+  // accepted if never seen and within the last kSeenWindow sequence numbers below the highest
+  // heard from that robot; older ones count as duplicates. The window keeps memory bounded: a
+  // robot never sees the unicasts a sender addresses to others, so its record of one sender
+  // always has gaps. A fixed bit ring: O(1) and no allocation per message (on big teams every
+  // robot checks every broadcast).
   static constexpr std::size_t kSeenWindow = 1024;
   bool first_time(int robot, std::uint64_t seq);
 
  private:
   selection::BeliefSnapshot snap_;
   std::vector<RobotNews> news_;
-  std::map<std::string, int> robot_index_;
+  std::unordered_map<std::string, int> robot_index_;
   struct Seen {
-    std::uint64_t floor{0};  // every seq <= floor was seen
-    std::set<std::uint64_t> above;
+    std::uint64_t top{0};  // highest seq seen; bit (s % kSeenWindow) marks s in (top - window, top]
+    std::array<std::uint64_t, kSeenWindow / 64> bits{};
   };
   std::vector<Seen> seen_;  // by robot index
 };

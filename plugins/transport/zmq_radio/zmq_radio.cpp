@@ -454,8 +454,10 @@ class ZmqRadio final : public demir::Transport {
     std::vector<zmq::message_t> parts;
     for (;;) {
       bool progressed = false;
+      // On the private wire only counted messages exist, so a socket with none counted is not
+      // read: an empty read costs ZeroMQ a poll() and getpid() system call each.
       if (hub_) {
-        while (read_parts(*hub_, parts)) {
+        while ((!private_wire_ || hub_expected_ > 0) && read_parts(*hub_, parts)) {
           hub_message(parts);
           progressed = true;
         }
@@ -464,7 +466,7 @@ class ZmqRadio final : public demir::Transport {
       bool waiting = hub_expected_ > 0;
       for (const auto r : local_order_) {
         Local& l = locals_[r];
-        while (read_parts(*l.socket, parts)) {
+        while ((!private_wire_ || l.expected > 0) && read_parts(*l.socket, parts)) {
           robot_message(r, l, parts);
           progressed = true;
         }

@@ -25,8 +25,7 @@ namespace plugin {
 inline namespace v1 {
 
 // Bumped whenever Info, Plugin or any kind's interface changes incompatibly.
-// 2: TaskExecution::restore(), ExecutionContext::capacity(), Progress::capacity_delta.
-inline constexpr std::uint32_t kAbiVersion = 2;
+inline constexpr std::uint32_t kAbiVersion = 1;
 
 enum class Kind : std::uint32_t {
   task_type = 1,

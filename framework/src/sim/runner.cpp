@@ -1,8 +1,8 @@
 #include <demir/sim/runner.hpp>
 
 #include <demir/agent/agent.hpp>
+#include <demir/sim/agent_setup.hpp>
 #include <demir/protocol/codec.hpp>
-#include <demir/selection/selection_policy.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -91,18 +91,9 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   const Team& team = config.team;
   std::vector<InputError> errors;
 
-  // Plugins: one instance of each task type and cost function, shared by every agent (they
-  // are stateless; each member's TaskExecution holds its own state).
-  std::map<std::string, std::shared_ptr<TaskType>> types;
-  std::map<std::string, std::shared_ptr<CostFunction>> costs;
-  for (const auto& t : mission.tasks()) {
-    if (types.count(t.type)) continue;
-    const auto p = config.task_type_params.find(t.type);
-    types[t.type] = loader.create<TaskType>(t.type, p == config.task_type_params.end() ? Params() : p->second);
-    const auto c = config.cost_functions.find(t.type);
-    costs[t.type] = c != config.cost_functions.end() ? loader.create<CostFunction>(c->second.id, c->second.params)
-                                                     : loader.create<CostFunction>(types[t.type]->default_cost_function(), Params());
-  }
+  // Plugins: one instance of each task type and cost function, shared by every agent.
+  auto plugins = load_task_plugins(config, loader);
+  const auto& types = plugins.types;
   for (const auto& t : mission.tasks()) {
     try {
       types.at(t.type)->validate(t, mission.scenario);
@@ -117,26 +108,17 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   auto world = loader.create<WorldModel>(config.world.id, config.world.params);
   auto transport = options.transport ? options.transport
                                      : loader.create<Transport>(config.transport.id, config.transport.params);
-  auto tie_break = loader.create<TieBreakRule>(config.tie_break.id, config.tie_break.params);
+  load_tie_break(config, loader, plugins);
   const bool spatial = world->features().spatial;
   world->setup(mission.scenario, team, config.seed);
 
   std::vector<std::string> ids;
-  std::vector<std::unique_ptr<agent::Agent>> agents;
+  std::vector<std::unique_ptr<AgentEndpoint>> agents;
   for (const auto& r : team.robots) {
     ids.push_back(r.id);
-    agent::AgentSetup s;
-    s.spec = r;
-    s.spec.start = world->robot(r.id).pose;  // where the world placed it
-    s.mission = &mission;
-    s.team = &team;
-    s.task_types = types;
-    s.cost_functions = costs;
-    s.tie_break = tie_break;
-    s.policy = selection::make_selection_policy(config.selection, config.selection_params);
-    s.config = config.agent;
-    s.spatial = spatial;
-    agents.push_back(std::make_unique<agent::Agent>(std::move(s)));
+    auto setup = make_agent_setup(config, plugins, r, world->robot(r.id).pose, spatial);
+    agents.push_back(options.agents ? options.agents(std::move(setup))
+                                    : std::make_unique<LocalAgent>(std::move(setup)));
   }
   std::set<std::string> dead;
   Environment env(*world, dead);

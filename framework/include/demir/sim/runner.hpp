@@ -6,6 +6,7 @@
 #include <demir/config/run_config.hpp>
 #include <demir/interfaces/transport.hpp>
 #include <demir/plugin/loader.hpp>
+#include <demir/sim/agent_endpoint.hpp>
 
 #include <filesystem>
 #include <memory>
@@ -28,6 +29,7 @@ struct RunOptions {
   bool progress{false};               // throttled progress line on stderr
   std::shared_ptr<Transport> transport;  // used instead of the configured one (scripted tests)
   int max_rounds{1000};               // message rounds per instant before the runner moves on
+  AgentFactory agents;                // where each robot's agent lives; empty = LocalAgent here
 };
 
 struct RunResult {

@@ -1,0 +1,46 @@
+#pragma once
+// Where a robot's agent lives, as the runner sees it. The runner drives every robot through
+// exactly these calls; LocalAgent runs the agent in this process (demir run), and the
+// distributed tools supply an endpoint that forwards each call to an agent process
+// (demir world, docs/distributed.md). Nothing else about the agent is visible to the runner.
+#include <demir/agent/agent.hpp>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace demir::sim {
+
+class DEMIR_API AgentEndpoint {
+ public:
+  virtual ~AgentEndpoint();
+  virtual RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) = 0;
+  virtual void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) = 0;
+  virtual void quiet(double now, agent::Outbox& out) = 0;
+  // Whether the agent holds a task after the last call (the summary's busy/idle split).
+  [[nodiscard]] virtual bool busy() const = 0;
+};
+
+// The agent in this process.
+class DEMIR_API LocalAgent final : public AgentEndpoint {
+ public:
+  explicit LocalAgent(agent::AgentSetup setup) : agent_(std::move(setup)) {}
+  RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) override {
+    return agent_.step(now, dt, state, out);
+  }
+  void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) override {
+    agent_.receive(now, inbox, out);
+  }
+  void quiet(double now, agent::Outbox& out) override { agent_.quiet(now, out); }
+  [[nodiscard]] bool busy() const override { return agent_.busy(); }
+  [[nodiscard]] agent::Agent& agent() { return agent_; }
+
+ private:
+  agent::Agent agent_;
+};
+
+// Makes one robot's endpoint from the setup the runner built for it (spec with the start pose
+// the world chose, the run's plugins). A remote endpoint may use only setup.spec.
+using AgentFactory = std::function<std::unique_ptr<AgentEndpoint>(agent::AgentSetup setup)>;
+
+}  // namespace demir::sim

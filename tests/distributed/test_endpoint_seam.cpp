@@ -1,0 +1,87 @@
+// The runner's agent endpoint seam (demir/sim/agent_endpoint.hpp): agents supplied through
+// RunOptions::agents are driven exactly like the built-in local ones, so a recording endpoint
+// in front of each local agent gives byte-identical outputs and sees every call the runner makes.
+#include "sim/sim_fixture.hpp"
+
+#include <demir/sim/agent_endpoint.hpp>
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace {
+
+using demir::test::slurp;
+
+struct Calls {
+  std::map<std::string, int> steps, receives, quiets, messages_in;
+  std::map<std::string, demir::Pose2> starts;
+  std::vector<std::string> order;  // robot of every step call, in call order
+};
+
+class Recording final : public demir::sim::AgentEndpoint {
+ public:
+  Recording(demir::agent::AgentSetup setup, Calls& calls) : id_(setup.spec.id), local_(std::move(setup)), calls_(calls) {}
+  demir::RobotCommand step(double now, double dt, const demir::RobotState& state, demir::agent::Outbox& out) override {
+    ++calls_.steps[id_];
+    calls_.order.push_back(id_);
+    return local_.step(now, dt, state, out);
+  }
+  void receive(double now, const std::vector<demir::protocol::Message>& inbox, demir::agent::Outbox& out) override {
+    ++calls_.receives[id_];
+    calls_.messages_in[id_] += static_cast<int>(inbox.size());
+    local_.receive(now, inbox, out);
+  }
+  void quiet(double now, demir::agent::Outbox& out) override {
+    ++calls_.quiets[id_];
+    local_.quiet(now, out);
+  }
+  [[nodiscard]] bool busy() const override { return local_.busy(); }
+
+ private:
+  std::string id_;
+  demir::sim::LocalAgent local_;
+  Calls& calls_;
+};
+
+TEST(EndpointSeam, RecordingEndpointsGiveTheSameRunAsLocalAgents) {
+  const auto cfg = demir::test::warmup();
+  demir::sim::RunOptions plain;
+  plain.out_dir = demir::test::out_dir("seam_local");
+  plain.deterministic_summary = true;
+  const auto a = demir::sim::run(cfg, plain, demir::test::sim_loader());
+
+  Calls calls;
+  demir::sim::RunOptions seam = plain;
+  seam.out_dir = demir::test::out_dir("seam_recorded");
+  seam.agents = [&calls](demir::agent::AgentSetup setup) -> std::unique_ptr<demir::sim::AgentEndpoint> {
+    calls.starts[setup.spec.id] = setup.spec.start.value();
+    return std::make_unique<Recording>(std::move(setup), calls);
+  };
+  const auto b = demir::sim::run(cfg, seam, demir::test::sim_loader());
+
+  ASSERT_TRUE(a.achieved) << a.reason;
+  EXPECT_TRUE(b.achieved) << b.reason;
+  EXPECT_EQ(a.end_time, b.end_time);
+  for (const char* f : {"events.jsonl", "summary.json", "trajectories.csv"})
+    EXPECT_EQ(slurp(plain.out_dir / f), slurp(seam.out_dir / f)) << f << " differs through the seam";
+
+  // The factory made one endpoint per robot, at the pose the world chose (warmup's config poses).
+  ASSERT_EQ(calls.starts.size(), cfg.team.robots.size());
+  for (const auto& r : cfg.team.robots) {
+    EXPECT_DOUBLE_EQ(calls.starts.at(r.id).position.x(), r.start->position.x()) << r.id;
+    EXPECT_DOUBLE_EQ(calls.starts.at(r.id).position.y(), r.start->position.y()) << r.id;
+  }
+  // Every robot stepped once per tick, in team order; messages reached every endpoint.
+  const long ticks = std::lround(a.end_time / cfg.time_step) + 1;
+  for (const auto& r : cfg.team.robots) {
+    EXPECT_EQ(calls.steps[r.id], ticks) << r.id;
+    EXPECT_GT(calls.receives[r.id], 0) << r.id;
+    EXPECT_GT(calls.messages_in[r.id], 0) << r.id;
+    EXPECT_GE(calls.quiets[r.id], ticks) << r.id << ": quiet is called at least once per tick";
+  }
+  ASSERT_GE(calls.order.size(), cfg.team.robots.size());
+  for (std::size_t i = 0; i < cfg.team.robots.size(); ++i) EXPECT_EQ(calls.order[i], cfg.team.robots[i].id);
+}
+
+}  // namespace

@@ -1,0 +1,22 @@
+# demir_distributed: `demir world` / `demir agent` over a lockstep ZeroMQ control protocol
+# (docs/distributed.md). ZeroMQ stays here, out of the kernel. Debian: libzmq3-dev cppzmq-dev.
+find_package(cppzmq REQUIRED)
+
+add_library(demir_distributed STATIC
+  src/agent_client.cpp src/config_hash.cpp src/control_codec.cpp src/remote_agent.cpp src/run_report.cpp
+  src/world_server.cpp
+  control.proto)
+set_target_properties(demir_distributed PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(demir_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(demir_distributed PUBLIC demir::demir cppzmq protobuf::libprotobuf PRIVATE nlohmann_json::nlohmann_json)
+protobuf_generate(TARGET demir_distributed LANGUAGE cpp PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}
+  IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR})
+demir_warnings(demir_distributed)
+
+# The world, agent and launch subcommands live in tools/cli/commands/ (globbed into demir_cli).
+target_link_libraries(demir_cli PRIVATE demir_distributed)
+
+# CURVE (engineer B) plugs in here when its folder brings its own CMakeLists.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/security/CMakeLists.txt)
+  add_subdirectory(security)
+endif()

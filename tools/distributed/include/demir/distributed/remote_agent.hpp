@@ -1,0 +1,40 @@
+#pragma once
+// The runner's AgentEndpoint for an agent in another process: every call becomes one lockstep
+// request to that agent over the WorldServer. An agent that does not answer in time is dead:
+// from then on its robot gets a zero command and says nothing (a dead brain in a live body),
+// which the other agents notice through their heartbeat timeout, as for any silent robot.
+#include <demir/distributed/world_server.hpp>
+#include <demir/sim/agent_endpoint.hpp>
+
+#include <string>
+
+namespace demir::distributed {
+
+class RemoteAgent final : public sim::AgentEndpoint {
+ public:
+  RemoteAgent(WorldServer& server, std::string robot) : server_(server), robot_(std::move(robot)) {}
+
+  // Asks the agent to build itself standing at `start`; a refusal or no answer marks it dead.
+  void start(const Pose2& start, bool spatial);
+
+  RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) override;
+  void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) override;
+  void quiet(double now, agent::Outbox& out) override;
+  [[nodiscard]] bool busy() const override { return busy_; }
+  [[nodiscard]] bool dead() const { return dead_; }
+
+ private:
+  // Sends the request and moves the reply's outbox into `out`; false when the agent is dead.
+  bool call(double now, control::Request request, agent::Outbox& out, control::Reply* reply = nullptr);
+  void die(double now, const std::string& reason);
+
+  WorldServer& server_;
+  std::string robot_;
+  bool busy_{false};
+  bool dead_{false};
+};
+
+// The runner's factory hook: one RemoteAgent per robot, started where the world placed it.
+[[nodiscard]] sim::AgentFactory remote_agents(WorldServer& server);
+
+}  // namespace demir::distributed

@@ -1,0 +1,87 @@
+#pragma once
+// The world's end of the control protocol: one ZeroMQ ROUTER that agent processes join (Hello →
+// Welcome) and that sends each robot's agent its lockstep requests, waiting for the matching
+// Reply with a wall-clock timeout. Anything a peer sends that is not the awaited reply is
+// counted in stats() and dropped: the world never crashes on or waits for a bad peer.
+#include <demir/distributed/control_codec.hpp>
+#include <demir/distributed/control_stats.hpp>
+
+#include <zmq.hpp>
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace demir::distributed {
+
+struct WorldServerOptions {
+  std::string bind{"tcp://127.0.0.1:0"};  // port 0: the OS picks one (see endpoint())
+  std::vector<std::string> robots;        // the team
+  std::string config_hash;                // agents must present the same
+  double request_timeout{5.0};            // s of wall time an agent has to answer a request
+  std::size_t max_frame{kMaxControlFrameBytes};
+  double realtime_factor{0.0};            // > 0: simulated time runs at most this many times wall time
+};
+
+class WorldServer {
+ public:
+  // Throws InputError when the endpoint cannot be bound.
+  explicit WorldServer(WorldServerOptions options);
+  ~WorldServer();
+  WorldServer(const WorldServer&) = delete;
+  WorldServer& operator=(const WorldServer&) = delete;
+
+  // The endpoint agents connect to, with the port the OS chose (tcp://127.0.0.1:45123).
+  [[nodiscard]] const std::string& endpoint() const { return endpoint_; }
+
+  // Answers Hellos until every robot's agent has joined. Throws InputError naming the robots
+  // still missing after `timeout` s of wall time.
+  void wait_for_agents(double timeout);
+  [[nodiscard]] bool joined(const std::string& robot) const { return conn_of_.count(robot) > 0; }
+
+  // Sends `request` to the robot's agent (seq is set here) and returns its Reply, or nullopt
+  // when the agent did not answer within the request timeout or cannot be reached. Also
+  // answers (refuses) late Hellos meanwhile.
+  std::optional<control::Reply> request(const std::string& robot, control::Request request);
+
+  // With a realtime factor, sleeps until wall time catches up with simulated time `now`.
+  void pace(double now);
+
+  // Shutdown to every joined agent (fire and forget).
+  void shutdown(const std::string& reason);
+
+  [[nodiscard]] ControlStats& stats() { return stats_; }
+  [[nodiscard]] const ControlStats& stats() const { return stats_; }
+
+ private:
+  struct Awaited {
+    std::string connection;
+    std::uint64_t seq{0};
+    std::optional<control::Reply> reply;
+  };
+  // Reads one message if one arrives within `timeout_ms` and handles it.
+  bool pump(long timeout_ms, Awaited* awaited);
+  void on_hello(const std::string& connection, const control::Hello& hello);
+  void send(const std::string& connection, const control::Frame& frame);
+
+  WorldServerOptions options_;
+  zmq::context_t context_;
+  zmq::socket_t router_;
+  std::string endpoint_;
+  std::set<std::string> team_;
+  std::map<std::string, std::string> conn_of_;   // robot → connection (routing id)
+  std::map<std::string, std::string> robot_of_;  // connection → robot
+  std::map<std::string, std::uint64_t> seq_;     // robot → last request seq
+  std::optional<std::chrono::steady_clock::time_point> wall_start_;
+  bool running_{false};                           // wait_for_agents is over: no more joins
+  ControlStats stats_;
+};
+
+// The world's ROUTER: the one place the world's control socket is made and bound (CURVE
+// options go here). Returns the bound socket; `endpoint` receives the resolved endpoint.
+zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind, std::string& endpoint);
+
+}  // namespace demir::distributed

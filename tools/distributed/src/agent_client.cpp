@@ -1,0 +1,160 @@
+#include <demir/distributed/agent_client.hpp>
+
+#include "printable.hpp"
+
+#include <demir/core/error.hpp>
+#include <demir/distributed/config_hash.hpp>
+#include <demir/distributed/control_codec.hpp>
+#include <demir/protocol/codec.hpp>
+#include <demir/sim/agent_setup.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace demir::distributed {
+
+namespace {
+
+std::string team_list(const Team& team) {
+  std::string s;
+  for (const auto& r : team.robots) s += (s.empty() ? "" : ", ") + r.id;
+  return s;
+}
+
+void fill(control::Reply& reply, agent::Outbox& out, bool busy) {
+  for (const auto& m : out.messages) {
+    auto* o = reply.add_messages();
+    o->set_to(m.to);
+    o->set_payload(protocol::encode(m.message));
+  }
+  for (const auto& e : out.events) to_proto(e, *reply.add_events());
+  for (double d : out.decision_us) reply.add_decision_us(d);
+  reply.set_busy(busy);
+  out = {};
+}
+
+}  // namespace
+
+zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robot, const std::string& connect) {
+  zmq::socket_t s(context, zmq::socket_type::dealer);
+  s.set(zmq::sockopt::linger, 1000);
+  s.set(zmq::sockopt::routing_id, robot + "#" + std::to_string(::getpid()));
+  try {
+    s.connect(connect);
+  } catch (const zmq::error_t& e) {
+    throw InputError("cannot connect to the world at '" + connect + "': " + e.what());
+  }
+  return s;
+}
+
+AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& options, PluginLoader& loader) {
+  const RobotSpec* spec = config.team.find(options.robot);
+  if (!spec)
+    throw InputError("no robot '" + options.robot + "' in the team of " + config.source_file + " (robots: " +
+                     team_list(config.team) + ")");
+  const RobotSpec me = *spec;
+  // Plugins before joining: a config this process cannot run is refused before the world waits on it.
+  auto plugins = sim::load_task_plugins(config, loader);
+  sim::load_tie_break(config, loader, plugins);
+
+  zmq::context_t context(1);
+  zmq::socket_t dealer = make_agent_socket(context, options.robot, options.connect);
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(options.timeout * 1000));
+  AgentClientStats stats;
+
+  auto send = [&](const control::Frame& f) { dealer.send(zmq::buffer(encode(f)), zmq::send_flags::none); };
+  // The next well-formed frame from the world, or nullopt after `timeout` of silence.
+  auto next = [&]() -> std::optional<control::Frame> {
+    auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (true) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return std::nullopt;
+      zmq::pollitem_t item{dealer.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, left) <= 0) continue;
+      std::vector<zmq::message_t> parts;
+      do {
+        zmq::message_t m;
+        if (!dealer.recv(m, zmq::recv_flags::dontwait)) break;
+        parts.push_back(std::move(m));
+      } while (parts.back().more());
+      if (parts.size() != 1) {
+        ++stats.malformed;
+        std::fprintf(stderr, "demir agent %s: dropped a control message of %zu parts\n", me.id.c_str(), parts.size());
+        continue;
+      }
+      auto d = decode(parts[0].to_string_view());
+      if (!d) {
+        ++stats.malformed;
+        std::fprintf(stderr, "demir agent %s: dropped a control frame: %s\n", me.id.c_str(), d.error.c_str());
+        continue;
+      }
+      return std::move(d.frame);
+    }
+  };
+
+  control::Frame hello;
+  hello.mutable_hello()->set_robot(me.id);
+  hello.mutable_hello()->set_config_hash(config_hash(config));
+  send(hello);
+  std::optional<control::Frame> f;
+  while ((f = next()) && !f->has_welcome()) ++stats.malformed;  // nothing else may come before Welcome
+  if (!f)
+    throw std::runtime_error("no answer from the world at " + options.connect + " within " +
+                             std::to_string(options.timeout) + " s");
+  if (!f->welcome().accepted()) throw InputError("the world refused robot " + me.id + ": " + f->welcome().error());
+  std::fprintf(stderr, "demir agent %s: joined the world at %s\n", me.id.c_str(), options.connect.c_str());
+
+  std::unique_ptr<agent::Agent> agent;
+  agent::Outbox out;
+  while (true) {
+    f = next();
+    if (!f) throw std::runtime_error("the world at " + options.connect + " said nothing for " +
+                                     std::to_string(options.timeout) + " s; giving up");
+    if (!f->has_request()) {
+      ++stats.malformed;
+      std::fprintf(stderr, "demir agent %s: dropped a control frame that is not a request\n", me.id.c_str());
+      continue;
+    }
+    const auto& req = f->request();
+    ++stats.requests;
+    if (req.has_shutdown()) {
+      std::fprintf(stderr, "demir agent %s: shutdown (%s)\n", me.id.c_str(), req.shutdown().reason().c_str());
+      return stats;
+    }
+    control::Frame rf;
+    auto& reply = *rf.mutable_reply();
+    reply.set_seq(req.seq());
+    if (req.has_start()) {
+      agent = std::make_unique<agent::Agent>(
+          sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial()));
+      reply.set_busy(false);
+    } else if (!agent) {
+      reply.set_error("request before Start");
+    } else if (req.has_step()) {
+      const auto cmd = agent->step(req.step().now(), req.step().dt(), from_proto(req.step().state()), out);
+      to_proto(cmd, *reply.mutable_command());
+      fill(reply, out, agent->busy());
+    } else if (req.has_receive()) {
+      std::vector<protocol::Message> inbox;
+      for (const auto& bytes : req.receive().inbox()) {
+        auto d = protocol::decode(bytes);
+        if (d) inbox.push_back(std::move(*d.message));
+        else std::fprintf(stderr, "demir agent %s: dropped an inbox message: %s\n", me.id.c_str(), d.error.c_str());
+      }
+      agent->receive(req.receive().now(), inbox, out);
+      fill(reply, out, agent->busy());
+    } else if (req.has_quiet()) {
+      agent->quiet(req.quiet().now(), out);
+      fill(reply, out, agent->busy());
+    } else {
+      reply.set_error("unknown request");
+    }
+    send(rf);
+  }
+}
+
+}  // namespace demir::distributed

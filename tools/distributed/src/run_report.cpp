@@ -1,0 +1,26 @@
+#include <demir/distributed/run_report.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace demir::distributed {
+
+void write_report(const std::filesystem::path& file, const std::string& endpoint, const std::vector<std::string>& robots,
+                  const ControlStats& stats) {
+  nlohmann::ordered_json j;
+  j["endpoint"] = endpoint;
+  j["robots"] = robots;
+  auto dead = nlohmann::ordered_json::array();
+  for (const auto& d : stats.dead) dead.push_back({{"robot", d.robot}, {"t", d.t}, {"reason", d.reason}});
+  j["dead_agents"] = dead;
+  j["malformed_frames"] = stats.malformed;
+  j["refused_hellos"] = stats.refused_hellos;
+  j["unbound_frames"] = stats.unbound;
+  j["stale_replies"] = stats.stale;
+  j["spoofed_messages"] = stats.spoofed;
+  j["bad_payloads"] = stats.bad_payloads;
+  std::ofstream(file) << j.dump(2) << '\n';
+}
+
+}  // namespace demir::distributed

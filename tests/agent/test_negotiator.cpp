@@ -221,3 +221,121 @@ TEST(Negotiator, BusyRobotBidsFromItsCurrentTaskAndQueuesTheAward) {
 }
 
 }  // namespace
+
+namespace {
+
+std::optional<Status> heartbeat_of(const agent::Outbox& out) {
+  for (const auto& m : out.messages)
+    if (const auto* s = std::get_if<Status>(&m.message.body)) return *s;
+  return std::nullopt;
+}
+
+// Issue 4: r1 auctions a (reqno 2) without being among the best bids, so it is not a member;
+// r4 declines and r1 cannot refill, so it cancels. Before, the Cancel only freed the members'
+// commitments: every belief kept a in execution by {r3, r4} (a Cancel from a non-member was not
+// read as voiding the coalition), so nobody but r1 would ever select a again.
+TEST(Negotiator, CancelFromAnAuctioneerOutsideItsCoalitionReopensTheTaskForAMember) {
+  Fixture f;
+  auto r = replies(f.deliver({f.msg("r1", Award{"a", 1, {"r3", "r4"}, 5.0, 2})}));
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_TRUE(r[0].accept);
+  ASSERT_EQ(f.agent->beliefs().task(0).state(), TaskState::in_execution);
+  f.deliver({f.msg("r1", Cancel{"a", 1, "could not fill slots (r4 declined: lost the tie-break to b)"})});
+  EXPECT_EQ(f.agent->current_task(), "");
+  const auto& b = f.agent->beliefs();
+  EXPECT_EQ(b.task(0).state(), TaskState::open);
+  EXPECT_TRUE(b.task(0).coalition.empty());
+  EXPECT_EQ(b.snapshot().robots[3].task, -1) << "r4 is still believed committed to a";
+  // Its heartbeat no longer claims a.
+  agent::Outbox out;
+  f.agent->step(1.0, 0.1, RobotState{}, out);
+  const auto s = heartbeat_of(out);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->task, "");
+  EXPECT_TRUE(s->tasks.empty());
+}
+
+TEST(Negotiator, CancelFromAnAuctioneerOutsideItsCoalitionReopensTheTaskForAnObserver) {
+  Fixture f;
+  f.deliver({f.msg("r1", Award{"a", 1, {"r2", "r4"}, 5.0, 2})});
+  ASSERT_EQ(f.agent->beliefs().task(0).state(), TaskState::in_execution);
+  f.deliver({f.msg("r1", Cancel{"a", 1, "could not fill slots (r4 declined: presumed failed)"})});
+  EXPECT_EQ(f.agent->beliefs().task(0).state(), TaskState::open);
+  EXPECT_EQ(f.agent->beliefs().snapshot().robots[1].task, -1);
+  EXPECT_EQ(f.agent->beliefs().snapshot().robots[3].task, -1);
+}
+
+TEST(Negotiator, CancelOfAnotherAuctionLeavesTheCoalitionAlone) {
+  Fixture f;
+  f.deliver({f.msg("r1", Award{"a", 1, {"r2", "r4"}, 5.0, 2})});
+  // r1's Cancel of an older auction (id 7), and r2's of one it never awarded: neither formed a.
+  f.deliver({f.msg("r1", Cancel{"a", 7, "same-task conflict: r2 bids lower"})});
+  f.deliver({f.msg("r4", Cancel{"c", 3, "could not fill slots"})});
+  EXPECT_EQ(f.agent->beliefs().task(0).state(), TaskState::in_execution);
+  EXPECT_EQ(f.agent->beliefs().task(0).coalition, (std::vector<int>{1, 3}));
+}
+
+// A re-recruit that finds nobody leaves the kept coalition holding its task (before, an
+// observer reopened it on the leader's Cancel and could announce a competing coalition).
+TEST(Negotiator, FailedReRecruitKeepsTheCoalitionInTheBeliefs) {
+  Fixture f;
+  f.deliver({f.msg("r1", Award{"a", 1, {"r1", "r2"}, 5.0, 2})});
+  f.deliver({f.msg("r1", Announce{"a", 9, 3, 5.0, {"r1", "r2"}, 0.0})});  // reqno 3 now
+  f.deliver({f.msg("r1", Cancel{"a", 9, "could not fill slots"})});
+  EXPECT_EQ(f.agent->beliefs().task(0).state(), TaskState::in_execution);
+  EXPECT_EQ(f.agent->beliefs().task(0).coalition, (std::vector<int>{0, 1}));
+}
+
+// An award it declines (committed elsewhere) must not overwrite its own commitment in the
+// beliefs: the selection reads robots[self].task as "my task".
+TEST(Negotiator, DeclinedAwardLeavesItsOwnCommitmentInTheBeliefs) {
+  Fixture f;
+  f.deliver({f.msg("r1", Award{"c", 1, {"r3"}, 7.0, 1})});
+  ASSERT_EQ(f.agent->current_task(), "c");
+  f.deliver({f.msg("r2", Award{"a", 2, {"r2", "r3"}, 5.0, 2})});  // queued as next
+  const auto r = replies(f.deliver({f.msg("r4", Award{"b", 3, {"r3", "r4", "r1"}, 7.0, 3})}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].accept);
+  EXPECT_EQ(f.agent->beliefs().snapshot().robots[2].task, 2) << "self's belief no longer names c (index 2)";
+}
+
+}  // namespace
+
+namespace {
+
+// docs/allocation.md, "Commitments": a different-task conflict across rounds is resolved by
+// declining, even when the tie-break rule would prefer the later award (b needs 3 robots, a 2),
+// because the first coalition has formed around this robot.
+TEST(Negotiator, LaterAwardIsDeclinedByAMemberOfACoalition) {
+  Fixture f;
+  ASSERT_TRUE(replies(f.deliver({f.msg("r1", Award{"a", 1, {"r1", "r3"}, 5.0, 2})})).at(0).accept);
+  const auto r = replies(f.deliver({f.msg("r2", Award{"b", 1, {"r2", "r3", "r4"}, 7.0, 3})}));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].accept);
+  EXPECT_EQ(r[0].reason, "committed elsewhere");
+  EXPECT_EQ(f.agent->current_task(), "a");
+  EXPECT_EQ(f.agent->beliefs().snapshot().robots[2].task, 0);
+  // Its heartbeat still names a only.
+  agent::Outbox out;
+  f.agent->step(1.0, 0.1, RobotState{}, out);
+  const auto s = heartbeat_of(out);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->task, "a");
+}
+
+}  // namespace
+
+namespace {
+
+// The award and the cancel of one auction in the same round (PSPLIB j305_10, issue 4): the
+// Cancel voids the pending Award, so the robot neither commits nor accepts.
+TEST(Negotiator, CancelInTheSameRoundVoidsTheAward) {
+  Fixture f;
+  const auto out = f.deliver({f.msg("r1", Award{"a", 1, {"r1", "r3"}, 5.0, 2}),
+                              f.msg("r1", Cancel{"a", 1, "could not fill slots (r2 declined: lost the tie-break to b)"})});
+  EXPECT_TRUE(replies(out).empty());
+  EXPECT_EQ(f.agent->current_task(), "");
+  EXPECT_EQ(f.agent->beliefs().task(0).state(), TaskState::open);
+}
+
+}  // namespace

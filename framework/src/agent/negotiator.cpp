@@ -151,6 +151,47 @@ void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& ou
   send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value()}, out);
 }
 
+// Algorithm 3's "join the coalition": bid in its open re-recruit if there is one (its announce
+// may have come while this robot was bound to an auction of its own), else ask its leader to
+// re-recruit now rather than at its next heartbeat. The request is a Bid with auction 0 (auction
+// ids are announce sequence numbers, never 0), at most once a heartbeat period per task.
+void Agent::join(int t, Outbox& out) {
+  const auto& b = beliefs_.task(t);
+  if (b.state() != TaskState::in_execution || b.coalition.empty() || commitment(t)) return;
+  bool open = false;
+  for (auto& [key, h] : heard_)
+    if (h.announce.task == task(t).id) {
+      open = true;
+      maybe_bid(h.auctioneer, h, out);
+    }
+  if (open) return;
+  if (const auto it = join_asked_.find(t); it != join_asked_.end() && now_ < it->second) return;
+  join_asked_[t] = now_ + setup_.config.heartbeat_period;
+  std::vector<std::string> members;
+  for (const int r : b.coalition) members.push_back(beliefs_.robot_id(r));
+  const auto aw = award_of_.find(t);
+  const std::string leader = leader_of(aw != award_of_.end() ? aw->second.first : std::string(), members);
+  const double c = my_cost(t);
+  if (!std::isfinite(c)) return;
+  emit({.type = "join_requested", .task = task(t).id, .robots = {id()}, .cost = c, .auctioneer = leader}, out);
+  send(leader, protocol::Bid{task(t).id, 0, leader, c, cur_.has_value()}, out);
+}
+
+// The leader of a coalition short of members re-recruits at once; an open re-recruit takes the
+// request as a bid. A full coalition has no place to offer (join_when: cheaper only helps when the
+// coalition re-recruits anyway).
+void Agent::on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out) {
+  const int t = beliefs_.task_index(b.task);
+  if (b.auctioneer != id() || t < 0 || !cur_ || cur_->task != t || cur_->leader != id()) return;
+  if (static_cast<int>(cur_->members.size()) >= beliefs_.task(t).reqno || contains(cur_->members, from)) return;
+  for (auto& [aid, a] : auctions_)
+    if (a.task == t) {
+      if (!a.awarding) a.bids[from] = protocol::Bid{b.task, aid, id(), b.cost, b.busy};
+      return;
+    }
+  recruit("join request from " + from, out);
+}
+
 void Agent::on_bid(const std::string& from, const protocol::Bid& b) {
   if (b.auctioneer != id()) return;
   const auto it = auctions_.find(b.auction);
@@ -164,6 +205,9 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& 
   const int t = beliefs_.task_index(a.task);
   if (t < 0 || beliefs_.achieved(t)) return;
   beliefs_.mark_in_execution(t, a.members, a.cost, now_ + a.cost);
+  // Self's commitment is its own to know: an award it will decline must not overwrite it.
+  beliefs_.set_commitment(beliefs_.snapshot().self, cur_ ? cur_->task : -1);
+  award_of_[t] = {from, a.auction};
   dirty_ = true;
   if (!contains(a.members, id())) {
     // Awarded elsewhere: our own fresh auction for the same task has lost.
@@ -291,6 +335,11 @@ void Agent::on_reply(const std::string& from, const protocol::Reply& r, Outbox& 
 }
 
 void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
+  // A re-recruiting auction (its announce named the coalition kept) that fails leaves that
+  // coalition holding the task; only a fresh auction's Cancel frees it.
+  std::optional<std::vector<std::string>> kept;
+  if (const auto h = heard_.find({from, c.auction}); h != heard_.end() && !h->second.announce.members.empty())
+    kept = h->second.announce.members;
   heard_.erase({from, c.auction});
   // An Award of this auction that arrived in the same round waits in pending_awards_ until
   // resolve_awards(); the Cancel supersedes it, or we would commit to a coalition that will
@@ -308,12 +357,30 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
       opt.reset();
     }
   }
-  if (!cur_ && next_) cur_ = std::move(next_), next_.reset();
+  if (!cur_ && next_) {
+    cur_ = std::move(next_), next_.reset();
+    beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
+  }
   const auto& b = beliefs_.task(t);
   const int r = beliefs_.robot_index(from);
-  if (b.state() == TaskState::in_execution && std::find(b.coalition.begin(), b.coalition.end(), r) != b.coalition.end() &&
-      !commitment(t))
-    beliefs_.mark_open(t);
+  // The coalition in the beliefs came from this auction's Award: the auctioneer's Cancel voids
+  // it for every member, whether or not the auctioneer is one of them (issue 4).
+  const auto aw = award_of_.find(t);
+  const bool from_this_award = aw != award_of_.end() && aw->second == std::pair{from, c.auction};
+  const bool from_member = std::find(b.coalition.begin(), b.coalition.end(), r) != b.coalition.end();
+  if (b.state() == TaskState::in_execution && (from_this_award || from_member)) {
+    if (kept) {
+      beliefs_.mark_in_execution(t, *kept, b.precinfo.execution_cost, b.precinfo.estimated_achievement_time);
+      beliefs_.set_commitment(beliefs_.snapshot().self, cur_ ? cur_->task : -1);
+      // A kept member took the failed re-recruit's members from its Award: back to who stays.
+      if (auto* mine = commitment(t); mine && contains(*kept, id())) {
+        mine->members = *kept;
+        if (mine->exec) mine->exec->set_coalition(*kept);
+      }
+    } else if (!commitment(t)) {
+      beliefs_.mark_open(t);
+    }
+  }
   dirty_ = true;
 }
 

@@ -18,7 +18,7 @@ using detail::ErrorList;
 
 const std::vector<std::string> kTopKeys{"name",           "mission",    "team",  "world", "transport", "tie_break",
                                         "selection",      "selection_params", "cost_functions", "task_types",
-                                        "agent",          "distributed", "seed",       "time_step", "time_limit"};
+                                        "agent",          "failures",    "distributed", "seed",       "time_step", "time_limit"};
 const std::vector<std::string> kRobotKeys{"id", "capabilities", "capacity", "max_speed", "radius", "start"};
 const std::vector<std::string> kGenerateKeys{"count", "prefix", "capabilities", "capacity", "max_speed", "radius"};
 const std::vector<std::string> kSelections{"dptss", "greedy", "random"};
@@ -157,6 +157,40 @@ void read_agent(const Params& root, AgentConfig& agent, ErrorList& errs) {
                         "'failure_timeout' must exceed 'heartbeat_period', or every robot would be presumed failed"));
 }
 
+// failures: [{robot: r2, at: 30}]: known robots only, times finite and >= 0 (s).
+void read_failures(const Params& root, RunConfig& c, ErrorList& errs) {
+  const Params f = root.child("failures");
+  if (f.empty()) return;
+  if (!f.is_sequence()) {
+    errs.add(InputError(f.location(), std::string("'failures': expected a list of {robot, at}, found ") + detail::kind_of(f)));
+    return;
+  }
+  std::vector<std::string> ids;
+  for (const auto& r : c.team.robots) ids.push_back(r.id);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Params e = f.at(i);
+    if (!e.is_map()) {
+      errs.add(InputError(e.location(), std::string("failure: expected a mapping {robot, at}, found ") + detail::kind_of(e)));
+      continue;
+    }
+    errs.add(e.unknown_keys({"robot", "at"}));
+    FailureSpec spec;
+    spec.where = e.location();
+    const bool robot_ok = errs.attempt([&] {
+      spec.robot = e.required_string("robot");
+      // A team that failed to load has said so already; checking names against it would only add noise.
+      if (!ids.empty() && std::find(ids.begin(), ids.end(), spec.robot) == ids.end()) {
+        std::string msg = "failure: unknown robot '" + spec.robot + "'";
+        const std::string near = nearest(spec.robot, ids);
+        msg += near.empty() ? " (not in the team)" : "; did you mean '" + near + "'?";
+        e.fail("robot", msg);
+      }
+    });
+    const bool at_ok = errs.attempt([&] { spec.at = e.required_number("at", "s"); });
+    if (robot_ok && at_ok) c.failures.push_back(std::move(spec));
+  }
+}
+
 std::uint64_t read_seed(const Params& root) {
   if (!root.has("seed")) return 1;
   const YAML::Node& n = root.node()["seed"];
@@ -252,6 +286,7 @@ RunConfig parse_run_config(const Params& root) {
     }
   });
   read_agent(root, c.agent, errs);
+  read_failures(root, c, errs);
   errs.attempt([&] {
     c.distributed = root.child("distributed");
     if (!c.distributed.empty() && !c.distributed.is_map())

@@ -1,4 +1,5 @@
 // demir run CONFIG [--seed N] [--out DIR] [--quiet] [--fail ROBOT@TIME]... [--deterministic-summary]
+// Failures: the config's `failures:` list plus every --fail.
 // Exit status: 0 achieved, 3 not achieved (unachievable or time limit), 2 bad input.
 #include "command.hpp"
 
@@ -39,7 +40,7 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("--out", *out, "Output folder (default: out)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line on stderr");
   cmd->add_flag("--deterministic-summary", *deterministic, "Leave wall-clock decision timings out of summary.json");
-  cmd->add_option("--fail", *fails, "Inject a robot failure, ROBOT@TIME (seconds); repeatable");
+  cmd->add_option("--fail", *fails, "Inject a robot failure, ROBOT@TIME (seconds); repeatable, added to the config's failures:");
   cmd->add_option("--trajectory-period", *traj, "Seconds between trajectory rows (0: every step)");
 
   return [=]() -> int {
@@ -51,6 +52,9 @@ std::function<int()> setup(CLI::App& app) {
     opt.progress = !*quiet;
     if (!(*traj >= 0)) throw demir::InputError("--trajectory-period must be >= 0");
     opt.trajectory_period = *traj;
+    // The config's `failures:` first, then each --fail: flags add to the list (a robot named
+    // twice fails at the earlier time), so a scripted experiment can extend a shipped config.
+    for (const auto& f : cfg.failures) opt.failures.push_back({f.robot, f.at});
     for (const auto& f : *fails) opt.failures.push_back(parse_failure(f));
     demir::PluginLoader loader;
     (void)demir::validate_plugins(cfg, loader);  // every plugin refusal at once, with FILE:LINE:COL

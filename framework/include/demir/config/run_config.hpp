@@ -30,6 +30,14 @@ struct AgentConfig {
   Params extra;
 };
 
+// `failures:` (docs/config.md): robot `robot` stops for good at simulated time `at`. An
+// experiment condition, not part of the mission: `demir run --fail R@T` adds to this list.
+struct FailureSpec {
+  std::string robot;
+  double at{0.0};  // s
+  SourceLocation where;
+};
+
 struct RunConfig {
   std::string source_file;
   std::string name;
@@ -43,6 +51,7 @@ struct RunConfig {
   std::map<std::string, PluginChoice> cost_functions;  // task type id → cost function override
   std::map<std::string, Params> task_type_params;     // task type id → its parameters
   AgentConfig agent;
+  std::vector<FailureSpec> failures;  // in file order
   // `distributed:` as written: read and validated by the distributed tools (demir world/agent),
   // so the kernel stays ignorant of ZeroMQ. Only "is a mapping" is checked here.
   Params distributed;

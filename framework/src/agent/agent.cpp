@@ -39,6 +39,14 @@ Agent::Agent(AgentSetup setup)
       view_(setup_.mission->scenario, setup_.spatial),
       beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
+  // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
+  // for comparison); deferred announces on request (they change who auctions on cost ties).
+  const auto& extra = setup_.config.extra;
+  const auto statuses = extra.string("statuses", "delta");
+  if (statuses != "delta" && statuses != "periodic")
+    extra.fail("statuses", "expected 'delta' or 'periodic', found '" + statuses + "'");
+  periodic_status_ = statuses == "periodic";
+  defer_announce_ = extra.boolean("defer_announce", false);
 }
 
 Agent::~Agent() = default;
@@ -51,6 +59,7 @@ void Agent::send(const std::string& to, protocol::Body body, Outbox& out) {
   m.seq = ++seq_;
   m.time = now_;
   m.body = std::move(body);
+  if (to.empty()) last_broadcast_ = now_;
   out.messages.push_back({to, std::move(m)});
 }
 
@@ -70,6 +79,9 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
 
   check_timeouts(out);
   if (now >= next_heartbeat_) heartbeat(out);
+  // A deferred announce whose quiet round never came (a driver without quiet rounds): decide
+  // again, this time announcing.
+  if (deferred_ >= 0 && deferred_at_ < now) dirty_ = true;
 
   RobotCommand cmd;
   if (cur_ && cur_->exec) {
@@ -137,10 +149,12 @@ void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Out
       n.presumed_failed = false;
       beliefs_.snapshot().robots[static_cast<std::size_t>(r)].alive = true;
       dirty_ = true;
+      status_due_ = true;  // it missed our news while cut off: tell it where we stand
     }
     handle(m, out);
   }
   resolve_awards(out);
+  note_commitment();
 }
 
 void Agent::quiet(double now, Outbox& out) {
@@ -149,6 +163,7 @@ void Agent::quiet(double now, Outbox& out) {
   for (const auto& [id, a] : auctions_)
     if (!a.awarding && a.deadline <= 0) due.push_back(id);
   for (auto id : due) close_auction(id, out);
+  announce_deferred(out);  // after closing: its own new auction waits for its bids
 }
 
 void Agent::handle(const protocol::Message& m, Outbox& out) {
@@ -307,6 +322,49 @@ bool Agent::staffable_now(int t) const {
 
 // ---- selection --------------------------------------------------------------------------
 
+// Announcement storms: when a task becomes eligible, every idle suitable robot's policy tends
+// to pick it in the same tick, and each announce, conflict cancel and re-bid reached the whole
+// team (O(n^2) per task). An idle robot therefore leaves a fresh announce to the lowest-id
+// robot it believes alive, idle and suitable for the task; it bids in that auction when the
+// announce arrives, and announces itself in the quiet round (or its next tick) only if nobody
+// announced the task by then. Who announces does not choose the coalition (the bids do), and
+// the same-task conflict rule still settles the auctions that do start together. Off unless
+// `agent.defer_announce: true` (the PSPLIB import's lean traffic sets it): on cost ties it
+// changes which robot auctions, and so the coalitions of scenarios pinned to the old order.
+bool Agent::defers_announce(int t) const {
+  if (!defer_announce_) return false;
+  const auto& robots = beliefs_.snapshot().robots;
+  const int self = beliefs_.snapshot().self;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    if (static_cast<int>(r) == self || !robots[r].alive || robots[r].task >= 0) continue;
+    if (!(robots[r].id < id()) || !suitable(robots[r].id, t)) continue;
+    // Only to a robot whose cost, from where we believe it is, equals ours: the same-task
+    // conflict rule would let the lower id win anyway, so no auction is lost by deferring.
+    const auto* spec = setup_.team->find(robots[r].id);
+    const auto& n = beliefs_.news(static_cast<int>(r));
+    if (!spec || !n.known_position) continue;
+    const auto& tk = task(t);
+    const auto ct = setup_.cost_functions.find(tk.type);
+    const auto tt = setup_.task_types.find(tk.type);
+    if (ct == setup_.cost_functions.end() || !ct->second) continue;
+    const CostQuery q{tk, *spec, Pose2{n.position, 0.0}, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
+    if (ct->second->cost(q) == cost_from(t, state_.pose)) return true;
+  }
+  return false;
+}
+
+void Agent::announce_deferred(Outbox& out) {
+  if (deferred_ < 0) return;
+  const int t = deferred_;
+  deferred_ = -1;
+  if (cur_ || next_ || !auctions_.empty() || beliefs_.task(t).state() != TaskState::open) return;
+  if (const auto it = retry_after_.find(t); it != retry_after_.end() && now_ < it->second) return;
+  for (const auto& [key, h] : heard_)
+    if (h.announce.task == task(t).id) return;  // announced by someone else: our bid is in
+  if (!staffable_now(t)) return;
+  open_auction(t, {}, out);
+}
+
 void Agent::decide(Outbox& out) {
   if (!setup_.policy || !dirty_) return;
   if (!auctions_.empty() || next_) return;                            // busy negotiating
@@ -331,6 +389,11 @@ void Agent::decide(Outbox& out) {
   for (const auto& [key, h] : heard_)
     if (h.announce.task == task(d.task).id) return;
   if (!staffable_now(d.task)) return;  // re-decided when beliefs change (a robot frees up)
+  if (!cur_ && !(deferred_ == d.task && deferred_at_ < now_) && defers_announce(d.task)) {
+    deferred_ = d.task, deferred_at_ = now_;
+    return;
+  }
+  deferred_ = -1;
   if (cur_) {
     // Task switching: a solo robot yields its task when the new one is cheaper by the margin.
     const double keep = remaining(*cur_), other = cost_from(d.task, state_.pose);

@@ -135,6 +135,8 @@ class DEMIR_API Agent {
   void formed(std::uint64_t id, Outbox& out);
   void maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out);
   void join(int task, Outbox& out);  // act on a `join` decision (Algorithm 3)
+  [[nodiscard]] bool defers_announce(int task) const;  // a lower-id free robot would announce it
+  void announce_deferred(Outbox& out);
   void commit(int task, const std::string& auctioneer, std::uint64_t auction, std::vector<std::string> members,
               double cost, bool as_next);
   void maybe_start(Outbox& out);
@@ -145,6 +147,7 @@ class DEMIR_API Agent {
   void heartbeat(Outbox& out);
   void check_timeouts(Outbox& out);
   void lost_member(const std::string& robot, Outbox& out);
+  void note_commitment();  // a Status is due when the commitment changed (delta statuses)
   void drop_task(int task);  // forget any commitment or own auction for it, silently
 
   // helpers
@@ -177,6 +180,24 @@ class DEMIR_API Agent {
   std::map<std::pair<std::string, std::uint64_t>, HeardAuction> heard_;
   std::vector<std::pair<std::string, protocol::Award>> pending_awards_;
   std::map<int, double> retry_after_;  // task → earliest time to auction it again
+  // Delta statuses (docs/allocation.md, Heartbeat): what the last Status said, whether a new
+  // one is due, and when this robot last broadcast anything (any broadcast proves it alive).
+  struct StatusKey {
+    int task{-1};
+    bool started{false};
+    int reqno{0};
+    std::vector<std::string> members;
+    bool operator==(const StatusKey&) const = default;
+  };
+  // Announcement storms (docs/allocation.md, Auctions): a fresh announce deferred to a
+  // lower-id free robot, made in the quiet round if nobody announced the task by then.
+  bool defer_announce_{false};  // agent.defer_announce
+  bool periodic_status_{false};  // agent.statuses: periodic (a Status every heartbeat)
+  int deferred_{-1};
+  double deferred_at_{0.0};
+  StatusKey status_key_;
+  bool status_due_{true};  // the first heartbeat says where everyone stands
+  double last_broadcast_{0.0};
   // task → (auctioneer, auction) of the last Award heard for it: a Cancel of that auction voids
   // the coalition it announced, even when the auctioneer is not a member (issue 4).
   std::map<int, std::pair<std::string, std::uint64_t>> award_of_;

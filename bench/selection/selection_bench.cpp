@@ -108,13 +108,14 @@ void BM_KahnTopo(benchmark::State& state) {
   state.counters["edges"] = static_cast<double>(b.edges);
 }
 
-// Full DPTSS from the snapshot: sets, L_C, Algorithms 2 and 3 (the policy's decide()).
+// Full DPTSS from the snapshot: sets, L_C, Algorithms 2 and 3 (a rebuild, then decide()).
 void BM_DptssDecision(benchmark::State& state) {
   const Bench& b = cached(static_cast<int>(state.range(0)));
-  auto policy = make_selection_policy("dptss", Params());
+  DptssSelector full;
   Decision d;
   for (auto _ : state) {
-    d = policy->decide(b.snapshot);
+    full.rebuild(b.snapshot);
+    d = full.decide(b.snapshot);
     benchmark::DoNotOptimize(d.task);
   }
   DptssSelector sel;
@@ -200,6 +201,37 @@ void BM_RepairAfterCostsChanged(benchmark::State& state) {
   }
 }
 
+// The agents' call pattern: the snapshot is edited in place (here: the top active task is
+// achieved by another robot), then the `dptss` policy decides. The policy finds the change by
+// comparing the snapshot with its last one and repairs (docs/dptss.md). Baseline, same run:
+// the same events with a rebuild per decision (what the policy did before).
+template <bool Rebuild>
+void policy_after_completion(benchmark::State& state) {
+  Bench& b = cached(static_cast<int>(state.range(0)));
+  BeliefSnapshot s = b.snapshot;
+  auto policy = make_selection_policy("dptss", Params());
+  DptssSelector full;
+  const auto decide = [&] {
+    if (!Rebuild) return policy->decide(s);
+    full.rebuild(s);
+    return full.decide(s);
+  };
+  Decision d = decide();
+  for (auto _ : state) {
+    if (d.rough_schedule.empty()) {
+      state.PauseTiming();
+      s = b.snapshot;
+      d = decide();
+      state.ResumeTiming();
+    }
+    s.tasks[static_cast<std::size_t>(d.rough_schedule.front())].precinfo.state = TaskState::achieved;
+    d = decide();
+    benchmark::DoNotOptimize(d.task);
+  }
+}
+void BM_PolicyAfterCompletion(benchmark::State& state) { policy_after_completion<false>(state); }
+void BM_RebuildAfterCompletion(benchmark::State& state) { policy_after_completion<true>(state); }
+
 }  // namespace
 
 BENCHMARK(BM_KahnTopo)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
@@ -208,3 +240,5 @@ BENCHMARK(BM_DptssDecisionWithFullSchedule)->Arg(100)->Arg(1000)->Arg(10000)->Ar
 BENCHMARK(BM_RepairAfterCompletion)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RepairAfterRobotFailure)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RepairAfterCostsChanged)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RebuildAfterCompletion)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PolicyAfterCompletion)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);

@@ -266,5 +266,73 @@ TEST(Properties, RepairEqualsRebuild) {
   }
 }
 
+// The `dptss` policy repairs its selector from what changed in the snapshot since its last
+// call (docs/dptss.md, "The agent's call pattern"). Here nobody tells it what changed: each step
+// edits the snapshot in place, sometimes several things at once (as a message round does), and
+// the decision must equal a fresh rebuild's.
+TEST(Properties, PolicyRepairEqualsRebuild) {
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto w = make_world(seed, 10 + static_cast<int>(seed % 50), 3 + static_cast<int>(seed % 4));
+    BeliefSnapshot& s = w->s;
+    std::mt19937 rng(seed * 104729);
+    auto policy = make_selection_policy("dptss", Params());
+    const int n = static_cast<int>(s.tasks.size());
+    for (int step = 0; step < 40; ++step) {
+      const int events = 1 + static_cast<int>(rng() % 3);
+      for (int k = 0; k < events; ++k) {
+        const int t = static_cast<int>(rng() % static_cast<unsigned>(n));
+        auto& b = s.tasks[static_cast<std::size_t>(t)];
+        const int r = static_cast<int>(rng() % s.robots.size());
+        auto& rb = s.robots[static_cast<std::size_t>(r)];
+        switch (rng() % 9) {
+          case 0:
+          case 1:  // achieved
+            if (b.state() == TaskState::achieved || !preds_achieved(s, t)) break;
+            b.precinfo.state = TaskState::achieved;
+            for (auto& x : s.robots)
+              if (x.task == t) x.task = -1;
+            b.coalition.clear();
+            break;
+          case 2:  // r starts it (r may be self: its own commitment changes)
+            if (b.state() != TaskState::open || rb.task >= 0) break;
+            b.precinfo.state = TaskState::in_execution;
+            b.coalition.push_back(r);
+            rb.task = t;
+            break;
+          case 3:  // back to open (a cancel, a stop)
+            if (b.state() != TaskState::in_execution) break;
+            for (auto& x : s.robots)
+              if (x.task == t) x.task = -1;
+            b.precinfo = PrecInfo{};
+            b.coalition.clear();
+            break;
+          case 4:
+            b.reqno = static_cast<int>(rng() % 4);
+            break;
+          case 5:  // failure or revival
+            if (r != s.self) rb.alive = !rb.alive;
+            break;
+          case 6:
+            s.robots.push_back(robot("new" + std::to_string(step), some_caps(rng, 3)));
+            break;
+          case 7:  // self moved
+            for (auto& c : w->costs.costs)
+              if (std::isfinite(c)) c = static_cast<double>(rng() % 8);
+            break;
+          case 8:
+            s.curcs = static_cast<double>(rng() % 10);
+            break;
+        }
+      }
+      SCOPED_TRACE("step " + std::to_string(step));
+      DptssSelector fresh;
+      fresh.rebuild(s);
+      EXPECT_EQ(policy->decide(s), fresh.decide(s));
+      if (HasFailure()) return;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace demir::selection

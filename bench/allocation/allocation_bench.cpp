@@ -79,7 +79,9 @@ void BM_SerialSgs(benchmark::State& state) {
 
 void BM_DemirRun(benchmark::State& state) {
   const auto& in = instance(static_cast<std::size_t>(state.range(0)));
-  const auto yaml = psplib::run_config_yaml(in);
+  psplib::ConversionOptions opt;
+  opt.traffic = state.range(1) ? "lean" : "legacy";  // the agents' traffic rules (docs/psplib.md)
+  const auto yaml = psplib::run_config_yaml(in, opt);
   const auto cfg = parse_run_config(Params(load_yaml_string(yaml, in.name + ".yaml"), in.name + ".yaml"));
   PluginLoader loader;
   sim::RunResult r;
@@ -96,6 +98,7 @@ void BM_DemirRun(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SerialSgs)->DenseRange(0, 0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DemirRun)->DenseRange(0, 0)->Unit(benchmark::kMillisecond);
+// range(1): 0 = legacy traffic (a Status every heartbeat), 1 = lean (delta statuses, deferred announces).
+BENCHMARK(BM_DemirRun)->ArgsProduct({{0}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -173,7 +173,7 @@ void Agent::handle(const protocol::Message& m, Outbox& out) {
       [&](const auto& b) {
         using T = std::decay_t<decltype(b)>;
         if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, out);
-        else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b);
+        else if constexpr (std::is_same_v<T, Bid>) on_bid(from, b);
         else if constexpr (std::is_same_v<T, Award>) on_award(from, b, out);
         else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
         else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b);
@@ -328,9 +328,9 @@ bool Agent::staffable_now(int t) const {
 // robot it believes alive, idle and suitable for the task; it bids in that auction when the
 // announce arrives, and announces itself in the quiet round (or its next tick) only if nobody
 // announced the task by then. Who announces does not choose the coalition (the bids do), and
-// the same-task conflict rule still settles the auctions that do start together. Off unless
-// `agent.defer_announce: true` (the PSPLIB import's lean traffic sets it): on cost ties it
-// changes which robot auctions, and so the coalitions of scenarios pinned to the old order.
+// the same-task conflict rule still settles the auctions that do start together. Experimental,
+// off unless `agent.defer_announce: true`: on PSPLIB j3021_1 (seed 1) task j20 is then never
+// announced (a liveness bug not yet found), and on cost ties it changes which robot auctions.
 bool Agent::defers_announce(int t) const {
   if (!defer_announce_) return false;
   const auto& robots = beliefs_.snapshot().robots;
@@ -357,6 +357,7 @@ void Agent::announce_deferred(Outbox& out) {
   if (deferred_ < 0) return;
   const int t = deferred_;
   deferred_ = -1;
+  dirty_ = true;  // whatever happens now, look again next tick (a back-off may block it here)
   if (cur_ || next_ || !auctions_.empty() || beliefs_.task(t).state() != TaskState::open) return;
   if (const auto it = retry_after_.find(t); it != retry_after_.end() && now_ < it->second) return;
   for (const auto& [key, h] : heard_)
@@ -377,7 +378,6 @@ void Agent::decide(Outbox& out) {
   costs_->switching = false;
   out.decision_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   using K = selection::DecisionKind;
-  if (d.kind == K::join && d.task >= 0) return join(d.task, out);
   if (d.task < 0 || (d.kind != K::auction && d.kind != K::begin_directly)) return;
   if (beliefs_.task(d.task).state() != TaskState::open) return;
   if (const auto it = retry_after_.find(d.task); it != retry_after_.end() && now_ < it->second) {

@@ -21,3 +21,14 @@ target_compile_definitions(test_security_cli PRIVATE DEMIR_CLI="$<TARGET_FILE:de
 add_dependencies(test_security_cli demir_cli)
 demir_warnings(test_security_cli)
 gtest_discover_tests(test_security_cli)
+
+# `demir world` and `demir agent` with CURVE, as real processes over real tcp (reuses
+# tests/distributed's child-process helpers).
+add_executable(test_security_e2e test_curve_e2e.cpp)
+target_link_libraries(test_security_e2e PRIVATE demir_zmq_security nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_security_e2e PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_security_e2e PRIVATE DEMIR_CLI="$<TARGET_FILE:demir_cli>" DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEMIR_DIST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_security_e2e demir_cli kinematic zmq_radio work travel_time gpr)
+demir_warnings(test_security_e2e)
+gtest_discover_tests(test_security_e2e PROPERTIES TIMEOUT 120)

@@ -19,10 +19,14 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("--robot", opts->robot, "Robot id of this agent")->required();
   cmd->add_option("--connect", opts->connect, "The world's endpoint, e.g. tcp://10.0.0.1:5555")->required();
   cmd->add_option("--timeout", opts->timeout, "Seconds without a word from the world before giving up (default 60)");
+  auto key = std::make_shared<std::string>();
+  cmd->add_option("--key", *key, "This robot's CURVE secret key file (default: from the config's distributed.curve)");
 
   return [=]() -> int {
     const auto cfg = demir::load_run_config(*config);
     if (!(opts->timeout > 0)) throw demir::InputError("--timeout must be > 0 seconds");
+    opts->curve = demir::distributed::read_agent_curve(
+        cfg.distributed, opts->robot, key->empty() ? std::nullopt : std::optional<std::filesystem::path>(*key));
     demir::PluginLoader loader;
     (void)demir::validate_plugins(cfg, loader);
     (void)demir::distributed::serve_agent(cfg, *opts, loader);

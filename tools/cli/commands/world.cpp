@@ -57,6 +57,7 @@ std::function<int()> setup(CLI::App& app) {
     so.config_hash = demir::distributed::config_hash(cfg);
     so.request_timeout = *timeout;
     so.realtime_factor = *realtime;
+    so.curve = demir::distributed::read_world_curve(cfg.distributed, so.robots);  // CURVE when configured
     demir::distributed::WorldServer server(so);
     std::cout << "endpoint " << server.endpoint() << std::endl;  // flushed: `demir launch` reads it
     if (!*quiet) std::cerr << "demir world: waiting for " << so.robots.size() << " agents at " << server.endpoint() << "\n";

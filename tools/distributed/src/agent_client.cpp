@@ -39,10 +39,12 @@ void fill(control::Reply& reply, agent::Outbox& out, bool busy) {
 
 }  // namespace
 
-zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robot, const std::string& connect) {
+zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robot, const std::string& connect,
+                                const AgentCurve* curve) {
   zmq::socket_t s(context, zmq::socket_type::dealer);
   s.set(zmq::sockopt::linger, 1000);
   s.set(zmq::sockopt::routing_id, robot + "#" + std::to_string(::getpid()));
+  if (curve) apply_client(s, *curve);
   try {
     s.connect(connect);
   } catch (const zmq::error_t& e) {
@@ -62,7 +64,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
   sim::load_tie_break(config, loader, plugins);
 
   zmq::context_t context(1);
-  zmq::socket_t dealer = make_agent_socket(context, options.robot, options.connect);
+  zmq::socket_t dealer = make_agent_socket(context, options.robot, options.connect, options.curve ? &*options.curve : nullptr);
   const auto timeout = std::chrono::milliseconds(static_cast<long>(options.timeout * 1000));
   AgentClientStats stats;
 

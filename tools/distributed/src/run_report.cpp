@@ -20,6 +20,9 @@ void write_report(const std::filesystem::path& file, const std::string& endpoint
   j["stale_replies"] = stats.stale;
   j["spoofed_messages"] = stats.spoofed;
   j["bad_payloads"] = stats.bad_payloads;
+  j["curve"] = stats.curve;
+  j["spoofed_hellos"] = stats.spoofed_hellos;
+  j["curve_refused"] = stats.curve_refused;
   std::ofstream(file) << j.dump(2) << '\n';
 }
 

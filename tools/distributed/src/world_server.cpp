@@ -24,11 +24,13 @@ Clock::time_point after(double seconds) {
 
 }  // namespace
 
-zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind, std::string& endpoint) {
+zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind, std::string& endpoint,
+                                const WorldCurve* curve, const ZapAuthenticator* zap) {
   zmq::socket_t s(context, zmq::socket_type::router);
   s.set(zmq::sockopt::linger, 0);
   // A send to an agent whose connection is gone fails at once instead of vanishing.
   s.set(zmq::sockopt::router_mandatory, 1);
+  if (curve) apply_server(s, *curve, *zap);
   try {
     s.bind(bind);
   } catch (const zmq::error_t& e) {
@@ -40,7 +42,9 @@ zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind
 
 WorldServer::WorldServer(WorldServerOptions options)
     : options_(std::move(options)), context_(1), team_(options_.robots.begin(), options_.robots.end()) {
-  router_ = make_world_socket(context_, options_.bind, endpoint_);
+  if (options_.curve) zap_ = std::make_unique<ZapAuthenticator>(context_, options_.curve->robots);
+  stats_.curve = options_.curve.has_value();
+  router_ = make_world_socket(context_, options_.bind, endpoint_, options_.curve ? &*options_.curve : nullptr, zap_.get());
 }
 
 WorldServer::~WorldServer() = default;
@@ -51,10 +55,13 @@ void WorldServer::send(const std::string& connection, const control::Frame& fram
   router_.send(zmq::buffer(bytes), zmq::send_flags::none);
 }
 
-void WorldServer::on_hello(const std::string& connection, const control::Hello& hello) {
+void WorldServer::on_hello(const std::string& connection, const control::Hello& hello,
+                           const std::optional<std::string>& key_owner) {
   std::string error;
   if (robot_of_.count(connection))
     error = "this connection already joined as '" + robot_of_.at(connection) + "'";
+  else if (options_.curve && !(error = identity_error(key_owner, hello.robot())).empty())
+    ++stats_.spoofed_hellos;
   else if (!team_.count(hello.robot()))
     error = "no robot '" + printable(hello.robot()) + "' in the world's team";
   else if (conn_of_.count(hello.robot()))
@@ -109,7 +116,7 @@ bool WorldServer::pump(long timeout_ms, Awaited* awaited) {
   }
   auto& f = *d.frame;
   if (f.has_hello()) {
-    on_hello(connection, f.hello());
+    on_hello(connection, f.hello(), user_id(parts[1]));
     return true;
   }
   if (!robot_of_.count(connection)) {
@@ -145,9 +152,10 @@ void WorldServer::wait_for_agents(double timeout) {
     std::string missing;
     for (const auto& r : options_.robots)
       if (!conn_of_.count(r)) missing += (missing.empty() ? "" : ", ") + r;
+    const std::size_t refused = zap_ ? zap_->refused() : 0;
     throw InputError("no agent joined for robot(s) " + missing + " within " + std::to_string(timeout) +
                      " s at " + endpoint_ + " (start one with: demir agent CONFIG --robot ID --connect " + endpoint_ +
-                     ")");
+                     ")" + (refused ? "; " + std::to_string(refused) + " CURVE handshake(s) refused: a key not in distributed.curve" : ""));
   }
   running_ = true;
 }

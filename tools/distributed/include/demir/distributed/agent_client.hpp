@@ -5,6 +5,8 @@
 #include <demir/config/run_config.hpp>
 #include <demir/plugin/loader.hpp>
 
+#include "security/curve_socket.hpp"
+
 #include <zmq.hpp>
 
 #include <cstdint>
@@ -16,6 +18,7 @@ struct AgentClientOptions {
   std::string robot;
   std::string connect;   // the world's endpoint
   double timeout{60.0};  // s of wall time without a word from the world before giving up
+  std::optional<AgentCurve> curve;  // CURVE on: read_agent_curve(config.distributed, robot, --key)
 };
 
 struct AgentClientStats {
@@ -31,6 +34,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
 // The agent's DEALER: the one place an agent's control socket is made and connected (CURVE
 // options go here). Its routing id is "<robot>#<pid>", unique per process, so that the world
 // sees (and can refuse) a second agent for a robot instead of libzmq silently ignoring it.
-zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robot, const std::string& connect);
+zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robot, const std::string& connect,
+                                const AgentCurve* curve = nullptr);
 
 }  // namespace demir::distributed

@@ -18,7 +18,12 @@ struct ControlStats {
   std::uint64_t refused_hellos{0};  // unknown robot, robot already joined, config mismatch, run already begun
   std::uint64_t unbound{0};         // frames other than Hello from a connection that is no robot
   std::uint64_t stale{0};           // replies to a request that is no longer awaited
-  std::uint64_t spoofed{0};         // outbox messages whose sender is not the connection's robot
+  std::uint64_t spoofed{0};
+  // CURVE on (docs/distributed.md, "Security"): Hellos claiming a robot other than the owner of
+  // the connection's key, and handshakes the ZAP handler refused (a key not in the set).
+  bool curve{false};
+  std::uint64_t spoofed_hellos{0};
+  std::uint64_t curve_refused{0};         // outbox messages whose sender is not the connection's robot
   std::uint64_t bad_payloads{0};    // outbox messages the kernel codec refused
   std::vector<DeadAgent> dead;
 };

@@ -6,10 +6,13 @@
 #include <demir/distributed/control_codec.hpp>
 #include <demir/distributed/control_stats.hpp>
 
+#include "security/curve_socket.hpp"
+
 #include <zmq.hpp>
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -24,6 +27,7 @@ struct WorldServerOptions {
   double request_timeout{5.0};            // s of wall time an agent has to answer a request
   std::size_t max_frame{kMaxControlFrameBytes};
   double realtime_factor{0.0};            // > 0: simulated time runs at most this many times wall time
+  std::optional<WorldCurve> curve;        // CURVE on: read_world_curve(config.distributed, team)
 };
 
 class WorldServer {
@@ -53,7 +57,10 @@ class WorldServer {
   // Shutdown to every joined agent (fire and forget).
   void shutdown(const std::string& reason);
 
-  [[nodiscard]] ControlStats& stats() { return stats_; }
+  [[nodiscard]] ControlStats& stats() {
+    if (zap_) stats_.curve_refused = zap_->refused();
+    return stats_;
+  }
   [[nodiscard]] const ControlStats& stats() const { return stats_; }
 
  private:
@@ -64,11 +71,13 @@ class WorldServer {
   };
   // Reads one message if one arrives within `timeout_ms` and handles it.
   bool pump(long timeout_ms, Awaited* awaited);
-  void on_hello(const std::string& connection, const control::Hello& hello);
+  // `key_owner`: the robot the connection's CURVE key belongs to (its User-Id), when CURVE is on.
+  void on_hello(const std::string& connection, const control::Hello& hello, const std::optional<std::string>& key_owner);
   void send(const std::string& connection, const control::Frame& frame);
 
   WorldServerOptions options_;
   zmq::context_t context_;
+  std::unique_ptr<ZapAuthenticator> zap_;  // before router_: it must outlive the socket it authenticates for
   zmq::socket_t router_;
   std::string endpoint_;
   std::set<std::string> team_;
@@ -82,6 +91,7 @@ class WorldServer {
 
 // The world's ROUTER: the one place the world's control socket is made and bound (CURVE
 // options go here). Returns the bound socket; `endpoint` receives the resolved endpoint.
-zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind, std::string& endpoint);
+zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind, std::string& endpoint,
+                                const WorldCurve* curve = nullptr, const ZapAuthenticator* zap = nullptr);
 
 }  // namespace demir::distributed

@@ -23,7 +23,7 @@ expect() {
 }
 
 cd "$src" || exit 1
-expect 0 "^configs/warmup.yaml: ok \(6 tasks, 4 robots, plugins: world=kinematic transport=ideal tie_break=gpr task_type=work\)$" \
+expect 0 "^configs/warmup.yaml: ok \(6 tasks, 4 robots, plugins: world=kinematic transport=zmq_radio tie_break=gpr task_type=work\)$" \
   -- "$demir" validate configs/warmup.yaml
 expect 0 "^missions/warmup.yaml: ok \(6 tasks, 0 robots, plugins: task_type=work\)$" -- "$demir" validate missions/warmup.yaml
 expect 2 "cycle.yaml:4:5: dependency cycle: b -> a -> b" -- "$demir" validate "$data/cycle.yaml"

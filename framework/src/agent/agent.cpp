@@ -173,7 +173,7 @@ void Agent::handle(const protocol::Message& m, Outbox& out) {
       [&](const auto& b) {
         using T = std::decay_t<decltype(b)>;
         if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, out);
-        else if constexpr (std::is_same_v<T, Bid>) on_bid(from, b);
+        else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b);
         else if constexpr (std::is_same_v<T, Award>) on_award(from, b, out);
         else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
         else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b);
@@ -378,6 +378,7 @@ void Agent::decide(Outbox& out) {
   costs_->switching = false;
   out.decision_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   using K = selection::DecisionKind;
+  if (d.kind == K::join && d.task >= 0) return join(d.task, out);
   if (d.task < 0 || (d.kind != K::auction && d.kind != K::begin_directly)) return;
   if (beliefs_.task(d.task).state() != TaskState::open) return;
   if (const auto it = retry_after_.find(d.task); it != retry_after_.end() && now_ < it->second) {

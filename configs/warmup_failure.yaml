@@ -12,7 +12,12 @@ team:
   - {id: r4, capabilities: [gripper],         start: {position: [4.5, 4.5], heading: 3.14}}
 
 world: kinematic
-transport: ideal
+transport:                # the ZeroMQ radio over a private inproc:// endpoint (docs/transport.md)
+  id: zmq_radio
+  params:
+    range: 8.0            # m: beyond the 5 m x 5 m arena's 7.1 m diagonal, so every robot hears every other
+    loss: 0.0             # probability: nothing lost; silence means failure
+    latency: 0.0          # s: negotiation completes within one time step
 tie_break: gpr
 selection: dptss
 

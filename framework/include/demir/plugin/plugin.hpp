@@ -25,7 +25,8 @@ namespace plugin {
 inline namespace v1 {
 
 // Bumped whenever Info, Plugin or any kind's interface changes incompatibly.
-inline constexpr std::uint32_t kAbiVersion = 1;
+// 2: TaskExecution::restore(), ExecutionContext::capacity(), Progress::capacity_delta.
+inline constexpr std::uint32_t kAbiVersion = 2;
 
 enum class Kind : std::uint32_t {
   task_type = 1,

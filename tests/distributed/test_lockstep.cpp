@@ -30,4 +30,10 @@ TEST(Lockstep, LaunchGivesTheSameFilesAsRunOnPaperFig2) {
   expect_same_as_run(DEMIR_SOURCE_DIR "/configs/paper_fig2.yaml", "fig2");
 }
 
+// The config's failures: happen in the world process (r2 stops at 60 s): the others presume
+// it failed through their heartbeats, exactly as in one process.
+TEST(Lockstep, LaunchGivesTheSameFilesAsRunWithAConfiguredFailure) {
+  expect_same_as_run(DEMIR_SOURCE_DIR "/configs/warmup_failure.yaml", "warmup_failure");
+}
+
 }  // namespace

@@ -69,6 +69,8 @@ std::function<int()> setup(CLI::App& app) {
     opt.progress = !*quiet;
     opt.trajectory_period = *traj;
     opt.agents = demir::distributed::remote_agents(server);
+    // The config's `failures:` happen to the robots' bodies, which the world owns (as in demir run).
+    for (const auto& f : cfg.failures) opt.failures.push_back({f.robot, f.at});
     demir::sim::RunResult r;
     try {
       r = demir::sim::run(cfg, opt, loader);

@@ -5,6 +5,7 @@
 // lost (removed, or dropped on the way), the robot is stuck, or it cannot grip.
 #include <demir/control/go_to_pose.hpp>
 #include <demir/control/placement.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/planning/grip_sequence.hpp>
 #include <demir/planning/object_tracker.hpp>
 #include <demir/planning/stuck_monitor.hpp>
@@ -121,6 +122,22 @@ class DeliverExecution final : public demir::TaskExecution {
     out << "phase=" << static_cast<int>(phase_) << ";arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts()
         << ";searching=" << (grip_.searching() ? 1 : 0) << ";candidates=" << grip_.candidates_tried();
     return out.str();
+  }
+  // As pickup: a state saved mid-search is refused (the spiral is not saved). In the carry phase
+  // the item is in the gripper, where the world left it, so carrying simply goes on.
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const long phase = s.count("phase");
+    const bool arrived = s.flag("arrived");
+    const long attempts = s.count("grip_attempts");
+    const bool searching = s.flag("searching");
+    const long candidates = s.count("candidates");
+    if (!s.ok() || phase > static_cast<long>(Phase::released) || searching || candidates != 0 || attempts > 1'000'000)
+      return false;
+    phase_ = static_cast<Phase>(phase);
+    arrived_ = arrived;
+    grip_.resume(static_cast<int>(attempts));
+    return true;
   }
 
  private:

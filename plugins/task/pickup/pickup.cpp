@@ -3,6 +3,7 @@
 // the item is held. Fails when the item is lost (removed, or no longer believed anywhere), the
 // robot is stuck, or the grip keeps failing.
 #include <demir/control/placement.hpp>
+#include <demir/execution/saved_state.hpp>
 #include <demir/planning/grip_sequence.hpp>
 #include <demir/planning/stuck_monitor.hpp>
 #include <demir/planning/target.hpp>
@@ -72,6 +73,19 @@ class PickupExecution final : public demir::TaskExecution {
     out << "arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts() << ";searching=" << (grip_.searching() ? 1 : 0)
         << ";candidates=" << grip_.candidates_tried();
     return out.str();
+  }
+  // A state saved in the middle of a search is refused: the search's spiral is not saved, so a
+  // resumed member starts afresh rather than pretend to continue it.
+  bool restore(const std::string& saved) override {
+    demir::SavedState s(saved);
+    const bool arrived = s.flag("arrived");
+    const long attempts = s.count("grip_attempts");
+    const bool searching = s.flag("searching");
+    const long candidates = s.count("candidates");
+    if (!s.ok() || searching || candidates != 0 || attempts > 1'000'000) return false;
+    arrived_ = arrived;
+    grip_.resume(static_cast<int>(attempts));
+    return true;
   }
 
  private:

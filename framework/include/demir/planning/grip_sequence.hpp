@@ -103,6 +103,8 @@ class GripSequence {
   }
 
   [[nodiscard]] int attempts() const { return attempts_; }
+  // A restored execution (TaskExecution::restore) carries on counting grip attempts at this spot.
+  void resume(int attempts) { attempts_ = attempts; }
   [[nodiscard]] bool searching() const { return searching_; }
   [[nodiscard]] int candidates_tried() const { return search_ ? search_->tried() : 0; }
   // Where the sequence now thinks the item is.

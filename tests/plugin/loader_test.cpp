@@ -63,7 +63,7 @@ TEST(PluginLoader, RefusesWrongAbiVersion) {
   const auto* r = rejection(loader, "wrong_abi");
   ASSERT_NE(r, nullptr);
   EXPECT_THAT(r->reason, HasSubstr("wrong ABI version 99"));
-  EXPECT_THAT(r->reason, HasSubstr("this demir speaks 1"));
+  EXPECT_THAT(r->reason, HasSubstr("this demir speaks " + std::to_string(demir::plugin::kAbiVersion)));
   const std::string msg = error_of([&] { loader.find(Kind::tie_break_rule, "wrong-abi"); });
   EXPECT_THAT(msg, HasSubstr("no tie_break_rule plugin with id 'wrong-abi'"));
   EXPECT_THAT(msg, HasSubstr("libdemir_test_wrong_abi.so: wrong ABI version 99"));

@@ -5,6 +5,7 @@
 // usual files in DIR (agents' logs in DIR/agents/), and exits with the world's status. If an
 // agent fails or this process is interrupted, every child is stopped.
 #include "command.hpp"
+#include "world_flags.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/core/error.hpp>
@@ -119,38 +120,21 @@ std::string read_endpoint(int fd, double seconds) {
 
 std::function<int()> setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("launch", "Run a mission distributed over local processes: one world, one agent per robot");
-  auto config = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out");
-  auto seed = std::make_shared<long long>(-1);
-  auto quiet = std::make_shared<bool>(false);
-  auto deterministic = std::make_shared<bool>(false);
-  auto wait = std::make_shared<double>(30.0);
-  auto timeout = std::make_shared<double>(5.0);
-  auto realtime = std::make_shared<double>(0.0);
-  auto traj = std::make_shared<double>(0.5);
-  cmd->add_option("CONFIG", *config, "Run config (YAML)")->required();
-  cmd->add_option("--out", *out, "Output folder (default: out)");
-  cmd->add_option("--seed", *seed, "Seed, overriding the config's");
-  cmd->add_flag("-q,--quiet", *quiet, "No progress line on stderr");
-  cmd->add_flag("--deterministic-summary", *deterministic, "Leave wall-clock decision timings out of summary.json");
-  cmd->add_option("--wait-agents", *wait, "Seconds the world waits for every agent to join (default 30)");
-  cmd->add_option("--agent-timeout", *timeout, "Seconds an agent has to answer a request before it is dead (default 5)");
-  cmd->add_option("--realtime-factor", *realtime, "Run simulated time at most this many times wall time (0: as fast as possible)");
-  cmd->add_option("--trajectory-period", *traj, "Seconds between trajectory rows (0: every step)");
+  const auto f = demir::cli::add_world_flags(cmd);
 
   return [=]() -> int {
-    const auto cfg = demir::load_run_config(*config);  // bad input: exit 2 before any process starts
+    const auto cfg = demir::load_run_config(f->config);  // bad input: exit 2 before any process starts
     const std::string exe = self_exe();
-    const std::filesystem::path dir(*out);
+    const std::filesystem::path dir(f->out);
     std::filesystem::create_directories(dir / "agents");
 
-    std::vector<std::string> world_args{"world", *config, "--bind", "tcp://127.0.0.1:0", "--out", *out,
-                                        "--wait-agents", std::to_string(*wait), "--agent-timeout",
-                                        std::to_string(*timeout), "--realtime-factor", std::to_string(*realtime),
-                                        "--trajectory-period", std::to_string(*traj)};
-    if (*seed >= 0) world_args.insert(world_args.end(), {"--seed", std::to_string(*seed)});
-    if (*deterministic) world_args.push_back("--deterministic-summary");
-    if (*quiet) world_args.push_back("--quiet");
+    std::vector<std::string> world_args{"world", f->config, "--bind", "tcp://127.0.0.1:0", "--out", f->out,
+                                        "--wait-agents", std::to_string(f->wait), "--agent-timeout",
+                                        std::to_string(f->timeout), "--realtime-factor", std::to_string(f->realtime),
+                                        "--trajectory-period", std::to_string(f->traj)};
+    if (f->seed >= 0) world_args.insert(world_args.end(), {"--seed", std::to_string(f->seed)});
+    if (f->deterministic) world_args.push_back("--deterministic-summary");
+    if (f->quiet) world_args.push_back("--quiet");
 
     g_signal = 0;
     struct sigaction sa{};
@@ -180,8 +164,8 @@ std::function<int()> setup(CLI::App& app) {
 
     for (const auto& r : cfg.team.robots) {
       const auto log = (dir / "agents" / (r.id + ".log")).string();
-      children.add(spawn(exe, {"agent", *config, "--robot", r.id, "--connect", endpoint, "--timeout",
-                               std::to_string(*wait + 30)}, -1, log),
+      children.add(spawn(exe, {"agent", f->config, "--robot", r.id, "--connect", endpoint, "--timeout",
+                               std::to_string(f->wait + 30)}, -1, log),
                    "agent " + r.id);
     }
     while (true) {

@@ -1,0 +1,38 @@
+#pragma once
+// The flags `demir world` and `demir launch` share: launch hands each of them on to the world
+// process it starts, so the two must agree on names, defaults and meaning.
+#include "command.hpp"
+
+#include <memory>
+#include <string>
+
+namespace demir::cli {
+
+struct WorldFlags {
+  std::string config;
+  std::string out{"out"};
+  long long seed{-1};
+  bool quiet{false};
+  bool deterministic{false};
+  double wait{30.0};     // s the world waits for every agent to join
+  double timeout{5.0};   // s an agent has to answer a request
+  double realtime{0.0};  // simulated time at most this many times wall time; 0 = as fast as possible
+  double traj{0.5};      // s between trajectory rows
+};
+
+// Declares the shared flags on `cmd`; the returned object holds their values once parsed.
+inline std::shared_ptr<WorldFlags> add_world_flags(CLI::App* cmd) {
+  auto f = std::make_shared<WorldFlags>();
+  cmd->add_option("CONFIG", f->config, "Run config (YAML)")->required();
+  cmd->add_option("--out", f->out, "Output folder (default: out)");
+  cmd->add_option("--seed", f->seed, "Seed, overriding the config's");
+  cmd->add_flag("-q,--quiet", f->quiet, "No progress line on stderr");
+  cmd->add_flag("--deterministic-summary", f->deterministic, "Leave wall-clock decision timings out of summary.json");
+  cmd->add_option("--wait-agents", f->wait, "Seconds the world waits for every robot's agent to join (default 30)");
+  cmd->add_option("--agent-timeout", f->timeout, "Seconds an agent has to answer a request before it is dead (default 5)");
+  cmd->add_option("--realtime-factor", f->realtime, "Run simulated time at most this many times wall time (0: as fast as possible)");
+  cmd->add_option("--trajectory-period", f->traj, "Seconds between trajectory rows (0: every step)");
+  return f;
+}
+
+}  // namespace demir::cli

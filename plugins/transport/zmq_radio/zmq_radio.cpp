@@ -14,6 +14,7 @@
 // result never depends on how fast the sockets were.
 #include <demir/comms/frame.hpp>
 #include <demir/comms/mailbox.hpp>
+#include <demir/comms/printable_id.hpp>
 #include <demir/comms/radio_model.hpp>
 #include <demir/sdk/register.hpp>
 
@@ -33,22 +34,7 @@ namespace {
 
 using demir::comms::Frame;
 using demir::comms::FrameKind;
-
-// A printable form of a routing identity, which may be binary for anonymous peers.
-std::string printable(std::string_view id) {
-  std::string out;
-  for (unsigned char c : id) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
+using demir::comms::printable;
 
 std::string unique_inproc() {
   static std::atomic<std::uint64_t> n{0};

@@ -34,6 +34,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Protobuf REQUIRED)
+find_package(ZLIB REQUIRED)
 # GoogleTest is needed even without the test suite: the SDK's contract suites are gtest programs.
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -14,7 +14,8 @@ namespace {
 using demir::test::slurp;
 
 struct Calls {
-  std::map<std::string, int> steps, receives, quiets, messages_in;
+  std::map<std::string, int> steps, resteps, receives, quiets, messages_in;
+  int unasked_resteps{0};  // a second step at one instant that the agent did not want
   std::map<std::string, demir::Pose2> starts;
   std::vector<std::string> order;  // robot of every step call, in call order
 };
@@ -25,9 +26,14 @@ class Recording final : public demir::sim::AgentEndpoint {
   demir::RobotCommand step(double now, double dt, const demir::RobotState& state, demir::agent::Outbox& out) override {
     ++calls_.steps[id_];
     calls_.order.push_back(id_);
+    if (now == last_step_) {
+      ++calls_.resteps[id_];
+      if (!local_.wants_step()) ++calls_.unasked_resteps;
+    }
+    last_step_ = now;
     return local_.step(now, dt, state, out);
   }
-  void receive(double now, const std::vector<demir::protocol::Message>& inbox, demir::agent::Outbox& out) override {
+  void receive(double now, const demir::agent::Inbox& inbox, demir::agent::Outbox& out) override {
     ++calls_.receives[id_];
     calls_.messages_in[id_] += static_cast<int>(inbox.size());
     local_.receive(now, inbox, out);
@@ -37,9 +43,11 @@ class Recording final : public demir::sim::AgentEndpoint {
     local_.quiet(now, out);
   }
   [[nodiscard]] bool busy() const override { return local_.busy(); }
+  [[nodiscard]] bool wants_step() const override { return local_.wants_step(); }
 
  private:
   std::string id_;
+  double last_step_{-1.0};
   demir::sim::LocalAgent local_;
   Calls& calls_;
 };
@@ -72,14 +80,19 @@ TEST(EndpointSeam, RecordingEndpointsGiveTheSameRunAsLocalAgents) {
     EXPECT_DOUBLE_EQ(calls.starts.at(r.id).position.x(), r.start->position.x()) << r.id;
     EXPECT_DOUBLE_EQ(calls.starts.at(r.id).position.y(), r.start->position.y()) << r.id;
   }
-  // Every robot stepped once per tick, in team order; messages reached every endpoint.
+  // Every robot stepped once per tick, in team order, and again at an instant only when it had
+  // just committed (Agent::wants_step); messages reached every endpoint.
   const long ticks = std::lround(a.end_time / cfg.time_step) + 1;
+  EXPECT_EQ(calls.unasked_resteps, 0);
+  int resteps = 0;
   for (const auto& r : cfg.team.robots) {
-    EXPECT_EQ(calls.steps[r.id], ticks) << r.id;
+    EXPECT_EQ(calls.steps[r.id] - calls.resteps[r.id], ticks) << r.id;
+    resteps += calls.resteps[r.id];
     EXPECT_GT(calls.receives[r.id], 0) << r.id;
     EXPECT_GT(calls.messages_in[r.id], 0) << r.id;
     EXPECT_GE(calls.quiets[r.id], ticks) << r.id << ": quiet is called at least once per tick";
   }
+  EXPECT_GT(resteps, 0) << "warmup forms coalitions during message rounds: some robot steps again";
   ASSERT_GE(calls.order.size(), cfg.team.robots.size());
   for (std::size_t i = 0; i < cfg.team.robots.size(); ++i) EXPECT_EQ(calls.order[i], cfg.team.robots[i].id);
 }

@@ -223,7 +223,7 @@ TEST(ZmqRadio, DeterministicOverTcpWithJitterLossDuplication) {
     while (auto nd = t->next_delivery()) {
       env.t = *nd;
       for (const char* r : {"a", "b", "c"})
-        for (const auto& m : t->receive(r)) log.push_back(std::to_string(env.t) + r + m.from + m.payload);
+        for (const auto& m : t->receive(r)) log.push_back(std::to_string(env.t) + r + m.from + m.payload.str());
     }
     const auto s = t->stats();
     EXPECT_EQ(s.malformed, 0u);

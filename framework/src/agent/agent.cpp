@@ -89,6 +89,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
     auto& curcs = beliefs_.snapshot().curcs;
     c.exec->set_capacity(curcs);
     const Progress p = c.exec->step(state, dt);
+    c.stepped = true;
     if (c.exec->capacity() != curcs) curcs = c.exec->capacity(), dirty_ = true;  // Progress::capacity_delta
     cmd = c.exec->last_command();
     const int reqno = beliefs_.task(c.task).reqno;
@@ -136,9 +137,18 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
 }
 
 void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out) {
+  Inbox shared;
+  shared.reserve(inbox.size());
+  for (const auto& m : inbox) shared.push_back(&m);
+  receive(now, shared, out);
+}
+
+void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
   now_ = now;
   view_.set_now(now);
-  for (const auto& m : inbox) {
+  rank_announces(inbox);
+  for (const auto* mp : inbox) {
+    const auto& m = *mp;
     if (m.sender == id()) continue;
     const int r = beliefs_.robot_index(m.sender);
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
@@ -164,6 +174,9 @@ void Agent::quiet(double now, Outbox& out) {
     if (!a.awarding && a.deadline <= 0) due.push_back(id);
   for (auto id : due) close_auction(id, out);
   announce_deferred(out);  // after closing: its own new auction waits for its bids
+  // News of this instant (a task achieved, a robot freed) is acted on in this instant, not at
+  // the next tick: with zero latency a schedule's makespan then measures the decisions alone.
+  decide(out);
 }
 
 void Agent::handle(const protocol::Message& m, Outbox& out) {
@@ -173,10 +186,10 @@ void Agent::handle(const protocol::Message& m, Outbox& out) {
       [&](const auto& b) {
         using T = std::decay_t<decltype(b)>;
         if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, out);
-        else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b);
+        else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b, out);
         else if constexpr (std::is_same_v<T, Award>) on_award(from, b, out);
         else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
-        else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b);
+        else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b, out);
         else if constexpr (std::is_same_v<T, Ready>) on_ready(from, b, out);
         else if constexpr (std::is_same_v<T, Start>) on_start(from, b);
         else if constexpr (std::is_same_v<T, Stop>) on_stop(from, b);

@@ -14,7 +14,7 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
     selection::RobotBelief b;
     b.id = r.id;
     b.capabilities = r.capabilities;
-    robot_index_[r.id] = static_cast<int>(snap_.robots.size());
+    robot_index_.add(r.id);  // team ids are unique (validated), so the index is the position
     snap_.robots.push_back(std::move(b));
     RobotNews n;
     if (r.start) n.position = r.start->position, n.known_position = true;
@@ -22,11 +22,6 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
   }
   snap_.self = robot_index(self);
   if (const auto* spec = team.find(self)) snap_.curcs = spec->capacity;
-}
-
-int Beliefs::robot_index(const std::string& id) const {
-  const auto it = robot_index_.find(id);
-  return it == robot_index_.end() ? -1 : it->second;
 }
 
 bool Beliefs::predecessors_achieved(int task) const {
@@ -42,6 +37,7 @@ bool Beliefs::mark_achieved(int t) {
     if (snap_.robots[static_cast<std::size_t>(r)].task == t) snap_.robots[static_cast<std::size_t>(r)].task = -1;
   b.precinfo.state = TaskState::achieved;
   b.coalition.clear();
+  achieved_order_.push_back(t);
   return true;
 }
 

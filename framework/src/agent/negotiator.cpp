@@ -37,6 +37,22 @@ void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
   auctions_[a.id] = std::move(a);
 }
 
+void Agent::withdraw_auction(std::uint64_t aid, const std::string& reason, Outbox& out) {
+  const auto it = auctions_.find(aid);
+  if (it == auctions_.end()) return;
+  if (it->second.awarding || !it->second.keep.empty()) return cancel_auction(aid, reason, out);
+  const auto a = std::move(it->second);
+  auctions_.erase(it);
+  emit({.type = "auction_cancelled", .task = task(a.task).id, .robots = {id()}, .reason = reason}, out);
+  // Everyone who heard both announces applies the same rule and knows this one lost; its bidders
+  // are told, and a robot that bids later (it missed the winner) is told then (on_bid).
+  for (const auto& [bidder, b] : a.bids) send(bidder, protocol::Cancel{task(a.task).id, aid, reason}, out);
+  withdrawn_.insert(aid);
+  while (withdrawn_.size() > 64) withdrawn_.erase(withdrawn_.begin());
+  retry_after_[a.task] = now_ + setup_.config.heartbeat_period;
+  dirty_ = true;
+}
+
 void Agent::cancel_auction(std::uint64_t aid, const std::string& reason, Outbox& out) {
   const auto it = auctions_.find(aid);
   if (it == auctions_.end()) return;
@@ -129,12 +145,44 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, Ou
     auto& mine = it->second;
     if (mine.task != t || mine.awarding) continue;
     if (better(!a.members.empty(), a.cost, from, !mine.keep.empty(), mine.own_cost, id())) {
-      cancel_auction(it->first, "same-task conflict: " + from + " bids lower", out);
+      withdraw_auction(it->first, "same-task conflict: " + from + " bids lower", out);
       break;
     }
     return;  // ours is better: the other auctioneer cancels when it hears ours
   }
+  // Several announces for one task (every idle robot that selected it announced at once): only
+  // the best goes on, so a bid in any other would be wasted; bid in the best one heard.
+  if (const auto b = round_best_.find(a.task); b != round_best_.end() && b->second != std::pair{from, a.auction})
+    return;
   maybe_bid(from, h, out);
+}
+
+void Agent::rank_announces(const Inbox& inbox) {
+  round_best_.clear();
+  std::map<std::string_view, const protocol::Message*, std::less<>> best;
+  std::size_t announces = 0;
+  for (const auto* m : inbox) {
+    const auto* a = std::get_if<protocol::Announce>(&m->body);
+    if (!a || m->sender == id()) continue;
+    ++announces;
+    auto [it, fresh] = best.try_emplace(a->task, m);
+    if (fresh) continue;
+    const auto& b = std::get<protocol::Announce>(it->second->body);
+    if (better(!a->members.empty(), a->cost, m->sender, !b.members.empty(), b.cost, it->second->sender)) it->second = m;
+  }
+  if (best.size() == announces) return;  // one announce per task: nothing to choose (the common case)
+  for (const auto& [task, m] : best)
+    round_best_.emplace(std::string(task), std::pair{m->sender, std::get<protocol::Announce>(m->body).auction});
+}
+
+void Agent::bid_in_best(int t, Outbox& out) {
+  HeardAuction* best = nullptr;
+  for (auto& [key, h] : heard_)
+    if (h.announce.task == task(t).id &&
+        (!best || better(!h.announce.members.empty(), h.announce.cost, key.first, !best->announce.members.empty(),
+                         best->announce.cost, best->auctioneer)))
+      best = &h;
+  if (best) maybe_bid(best->auctioneer, *best, out);
 }
 
 void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out) {
@@ -192,15 +240,33 @@ void Agent::on_join_request(const std::string& from, const protocol::Bid& b, Out
   recruit("join request from " + from, out);
 }
 
-void Agent::on_bid(const std::string& from, const protocol::Bid& b) {
+void Agent::on_bid(const std::string& from, const protocol::Bid& b, Outbox& out) {
   if (b.auctioneer != id()) return;
+  if (withdrawn_.count(b.auction)) {
+    send(from, protocol::Cancel{b.task, b.auction, "withdrawn: same-task conflict"}, out);
+    return;
+  }
   const auto it = auctions_.find(b.auction);
   // A late bid (auction closed, awarded or cancelled) is ignored: the auction went on without it.
   if (it == auctions_.end() || it->second.awarding || task(it->second.task).id != b.task) return;
   it->second.bids[from] = b;
 }
 
+// An auction of `auctioneer` for a task has ended (awarded or cancelled): the fresh auctions of
+// the same task that it outranked were withdrawn without telling us (we did not bid in them).
+void Agent::forget_outranked(const std::string& auctioneer, std::uint64_t auction) {
+  const auto it = heard_.find({auctioneer, auction});
+  if (it == heard_.end()) return;
+  const auto& w = it->second.announce;
+  std::erase_if(heard_, [&](const auto& kv) {
+    const auto& h = kv.second.announce;
+    return kv.first != it->first && h.task == w.task && h.members.empty() &&
+           better(!w.members.empty(), w.cost, auctioneer, false, h.cost, kv.first.first);
+  });
+}
+
 void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& out) {
+  forget_outranked(from, a.auction);
   heard_.erase({from, a.auction});  // the auction is closed
   const int t = beliefs_.task_index(a.task);
   if (t < 0 || beliefs_.achieved(t)) return;
@@ -213,7 +279,7 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& 
     // Awarded elsewhere: our own fresh auction for the same task has lost.
     for (auto& [aid, mine] : auctions_)
       if (mine.task == t && mine.keep.empty() && !mine.awarding) {
-        cancel_auction(aid, "task awarded by " + from, out);
+        withdraw_auction(aid, "task awarded by " + from, out);
         break;
       }
     return;
@@ -236,6 +302,8 @@ void Agent::resolve_awards(Outbox& out) {
       c->members = a.members;
       if (c->exec) c->exec->set_coalition(a.members);
       reply(from, a, true, "");
+      // A member declined and was replaced: the lowest id, hence the leader, may have changed.
+      take_leader(*c, leader_of(from, a.members), out);
     } else {
       fresh.push_back({from, a});
     }
@@ -247,7 +315,7 @@ void Agent::resolve_awards(Outbox& out) {
     const int t = beliefs_.task_index(a.task);
     for (auto& [aid, mine] : auctions_)
       if (mine.task == t && mine.keep.empty() && !mine.awarding) {
-        cancel_auction(aid, "joined the coalition of " + from, out);
+        withdraw_auction(aid, "joined the coalition of " + from, out);
         break;
       }
   }
@@ -334,12 +402,16 @@ void Agent::on_reply(const std::string& from, const protocol::Reply& r, Outbox& 
   award(a, out);
 }
 
-void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
+void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox& out) {
   // A re-recruiting auction (its announce named the coalition kept) that fails leaves that
   // coalition holding the task; only a fresh auction's Cancel frees it.
   std::optional<std::vector<std::string>> kept;
-  if (const auto h = heard_.find({from, c.auction}); h != heard_.end() && !h->second.announce.members.empty())
-    kept = h->second.announce.members;
+  bool had_bid = false;
+  if (const auto h = heard_.find({from, c.auction}); h != heard_.end()) {
+    if (!h->second.announce.members.empty()) kept = h->second.announce.members;
+    had_bid = h->second.bid;
+  }
+  forget_outranked(from, c.auction);
   heard_.erase({from, c.auction});
   // An Award of this auction that arrived in the same round waits in pending_awards_ until
   // resolve_awards(); the Cancel supersedes it, or we would commit to a coalition that will
@@ -347,6 +419,8 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
   std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == c.auction; });
   const int t = beliefs_.task_index(c.task);
   if (t < 0) return;
+  // Our bid was in the auction that lost: the one that won may still be open for it.
+  if (had_bid && !c.reason.starts_with("could not fill")) bid_in_best(t, out);
   // Nobody could staff it just now: everyone waits a heartbeat before trying it again, or all
   // idle robots would re-announce it at once.
   if (c.reason.starts_with("could not fill")) retry_after_[t] = now_ + setup_.config.heartbeat_period;
@@ -382,6 +456,19 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c) {
     }
   }
   dirty_ = true;
+}
+
+void Agent::take_leader(Commitment& c, const std::string& leader, Outbox& out) {
+  if (leader == c.leader) return;
+  c.leader = leader;
+  c.ready.clear();
+  if (!c.in_place || c.started) return;
+  if (leader == id()) {
+    c.ready.insert(id());
+    if (&c == &*cur_) maybe_start(out);
+  } else {
+    send(leader, protocol::Ready{task(c.task).id, leader}, out);
+  }
 }
 
 void Agent::maybe_start(Outbox& out) {

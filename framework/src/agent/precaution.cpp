@@ -41,12 +41,13 @@ void Agent::heartbeat(Outbox& out) {
       s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
                          cur_->cost, b.reqno, cur_->members});
     }
-    for (std::size_t t = 0; t < setup_.mission->size(); ++t)
-      if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
+    for (const int t : beliefs_.achieved_in_order()) s.achieved.push_back(task(t).id);
     send("", std::move(s), out);
   }
-  for (auto it = heard_.begin(); it != heard_.end();)
-    it = now_ - it->second.heard_at > setup_.config.failure_timeout ? heard_.erase(it) : std::next(it);
+  // An auction heard long ago whose end never reached us (lost, or a withdrawn loser that told
+  // only its bidders) is forgotten; its task may be auctioned again, so decide again.
+  if (std::erase_if(heard_, [&](const auto& kv) { return now_ - kv.second.heard_at > setup_.config.failure_timeout; }))
+    dirty_ = true;
 
   // Retransmissions: awards not yet answered, and Ready not yet followed by Start. Receivers
   // treat repeats idempotently, so a lost message costs one heartbeat period.
@@ -67,12 +68,19 @@ void Agent::heartbeat(Outbox& out) {
 }
 
 void Agent::check_timeouts(Outbox& out) {
+  // Heard times only grow, so nobody can time out before the earliest one found last time plus
+  // the timeout: until then the scan (every robot, every tick, by every robot) is skipped.
+  if (now_ - silent_since_ <= setup_.config.failure_timeout) return;
   const auto& robots = beliefs_.snapshot().robots;
+  silent_since_ = now_;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int r = static_cast<int>(i);
     if (r == beliefs_.snapshot().self || !robots[i].alive) continue;
     auto& n = beliefs_.news(r);
-    if (now_ - n.last_heard <= setup_.config.failure_timeout) continue;
+    if (now_ - n.last_heard <= setup_.config.failure_timeout) {
+      silent_since_ = std::min(silent_since_, n.last_heard);
+      continue;
+    }
     n.presumed_failed = true;
     const std::string who = robots[i].id;
     emit({.type = "robot_presumed_failed", .robots = {who}, .by = id()}, out);
@@ -105,6 +113,7 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
       // The lowest remaining id takes over, so every member picks the same new leader.
       c.leader = *std::min_element(c.members.begin(), c.members.end());
       c.auctioneer = c.leader;
+      if (c.leader == id() && c.in_place) c.ready.insert(id());  // it counts itself once it leads
     }
     if (c.exec) c.exec->set_coalition(c.members);
     if (c.leader != id()) continue;
@@ -129,8 +138,15 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
 void Agent::on_status(const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
   const int r = beliefs_.robot_index(from);
   auto& n = beliefs_.news(r);
-  for (const auto& a : s.achieved)
-    if (const int t = beliefs_.task_index(a); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
+  // The list only grows (docs/protocol.md, Status): apply what follows the part applied before,
+  // or all of it when it does not continue that part (reordered, or a restarted sender).
+  const auto& done = s.achieved;
+  std::size_t first = 0;
+  if (n.achieved_applied > 0 && n.achieved_applied <= done.size() && done[n.achieved_applied - 1] == n.achieved_last)
+    first = n.achieved_applied;
+  for (std::size_t i = first; i < done.size(); ++i)
+    if (const int t = beliefs_.task_index(done[i]); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
+  if (done.size() >= n.achieved_applied) n.achieved_applied = done.size(), n.achieved_last = done.empty() ? "" : done.back();
   if (sent < n.status_time) return;  // reordered: an older status than one already applied
   n.status_time = sent;
   n.position = {s.x, s.y};
@@ -165,7 +181,7 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   // Our fresh auction for a task someone already executes: withdraw it.
   for (auto& [aid, a] : auctions_)
     if (a.task == t && a.keep.empty() && !a.awarding && s.executing) {
-      cancel_auction(aid, "already in execution by " + from, out);
+      withdraw_auction(aid, "already in execution by " + from, out);
       break;
     }
   if (beliefs_.task(t).state() == TaskState::open && !commitment(t)) {

@@ -16,21 +16,25 @@ const char* to_string(TaskState s) {
 
 void Mission::add(Task task) { tasks_.push_back(std::move(task)); }
 
-int Mission::find(const std::string& id) const {
-  const auto it = by_id_.find(id);
-  return it == by_id_.end() ? -1 : it->second;
-}
-
 void Mission::index() {
   std::vector<InputError> errors;
+  // The dense index is the position, so duplicates are reported before anything uses it.
   by_id_.clear();
-  by_id_.reserve(tasks_.size());
+  std::vector<std::size_t> position;  // by_id_ index -> position in tasks_
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
-    const auto [it, fresh] = by_id_.emplace(tasks_[i].id, static_cast<int>(i));
-    if (!fresh)
-      errors.emplace_back(tasks_[i].where, "duplicate task id '" + tasks_[i].id + "' (first declared at " +
-                                               tasks_[it->second].where.str() + ")");
+    if (by_id_.add(tasks_[i].id)) {
+      position.push_back(i);
+      continue;
+    }
+    const auto& first = tasks_[position[static_cast<std::size_t>(by_id_.find(tasks_[i].id))]];
+    errors.emplace_back(tasks_[i].where,
+                        "duplicate task id '" + tasks_[i].id + "' (first declared at " + first.where.str() + ")");
   }
+  // With duplicates the dense index is not the position: go through `position` until reported.
+  auto at = [&](const std::string& id) {
+    const int k = by_id_.find(id);
+    return k < 0 ? -1 : static_cast<int>(position[static_cast<std::size_t>(k)]);
+  };
   const std::size_t n = tasks_.size();
   preds_.assign(n, {});
   succs_.assign(n, {});
@@ -39,7 +43,7 @@ void Mission::index() {
   for (const auto& t : tasks_) ids.push_back(t.id);
   for (std::size_t i = 0; i < n; ++i) {
     for (const auto& d : tasks_[i].deps) {
-      const int j = find(d);
+      const int j = at(d);
       if (j < 0) {
         std::string msg = "task '" + tasks_[i].id + "' depends on unknown task '" + d + "'";
         const std::string near = nearest(d, ids);

@@ -2,7 +2,7 @@
 
 #include "proto/demir_wire.pb.h"  // protobuf_generate keeps the proto/ folder
 
-#include <boost/crc.hpp>
+#include <zlib.h>
 
 #include <cmath>
 #include <type_traits>
@@ -19,10 +19,11 @@ void put(Repeated* r, const std::vector<std::string>& v) {
   for (const auto& s : v) r->Add(std::string(s));
 }
 
+// CRC-32 (IEEE 802.3, the same as boost::crc_32_type, so the wire is unchanged): zlib's is
+// several times faster than a byte-wise table, and every delivered copy is checked.
 std::uint32_t crc32(std::string_view bytes) {
-  boost::crc_32_type crc;
-  crc.process_bytes(bytes.data(), bytes.size());
-  return crc.checksum();
+  return static_cast<std::uint32_t>(
+      ::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
 void to_wire(const Body& body, wire::WireMessage& w) {

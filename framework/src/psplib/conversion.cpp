@@ -124,7 +124,7 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
     << "transport: {id: ideal}\n"
     << "tie_break: {id: gpr}\n";
   if (options.traffic == "legacy") y << "agent: {statuses: periodic, defer_announce: false}\n";
-  else if (options.traffic == "lean") y << "agent: {statuses: delta}\n";
+  else if (options.traffic == "lean") y << "agent: {statuses: delta, defer_announce: true}\n";
   else throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
   y << "team:\n";
   for (const auto& r : c.team.robots) y << "  - {id: " << r.id << ", capabilities: [" << r.capabilities[0] << "]}\n";

@@ -1,8 +1,11 @@
 #include <demir/sim/runner.hpp>
 
 #include <demir/agent/agent.hpp>
+#include <demir/core/id_index.hpp>
 #include <demir/sim/agent_setup.hpp>
 #include <demir/protocol/codec.hpp>
+
+#include "decode_cache.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,18 +24,29 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// Positions only change when the world steps or a robot fails, while the transport asks for
+// them per receiver of every message: they are read once per step (refresh()).
 class Environment final : public TransportEnvironment {
  public:
-  Environment(const WorldModel& world, const std::set<std::string>& dead) : world_(world), dead_(dead) {}
+  Environment(const WorldModel& world, const std::vector<std::string>& ids) : world_(world) {
+    for (const auto& id : ids) index_.add(id);
+    positions_.resize(index_.size());
+  }
+  void refresh(const std::vector<char>& dead) {
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      positions_[i] = dead[i] ? std::nullopt : std::optional<Vec2>(world_.robot(index_.id(static_cast<int>(i))).pose.position);
+  }
   [[nodiscard]] std::optional<Vec2> position(const std::string& robot) const override {
-    if (dead_.count(robot)) return std::nullopt;
-    return world_.robot(robot).pose.position;
+    const int i = index_.find(robot);
+    if (i < 0) return std::nullopt;
+    return positions_[static_cast<std::size_t>(i)];
   }
   [[nodiscard]] double now() const override { return world_.time(); }
 
  private:
   const WorldModel& world_;
-  const std::set<std::string>& dead_;
+  IdIndex index_;
+  std::vector<std::optional<Vec2>> positions_;
 };
 
 struct RobotStats {
@@ -121,7 +135,9 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
                                     : std::make_unique<LocalAgent>(std::move(setup)));
   }
   std::set<std::string> dead;
-  Environment env(*world, dead);
+  std::vector<char> is_dead(ids.size(), 0);  // by agent index: the loops below ask every round
+  Environment env(*world, ids);
+  env.refresh(is_dead);
   transport->open(ids, ids, env, config.seed);
 
   RunResult result;
@@ -141,13 +157,15 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     if (!events_out || !traj_out) throw InputError("cannot write to output folder '" + options.out_dir.string() + "'");
     traj_out << "t,robot,x,y,heading\n";
   }
+  bool restaff = true;  // staffability changes only when a robot fails or a reqno grows
   auto log = [&](const agent::Event& e) {
     if (e.type == "task_achieved" && !achieved.insert(e.task).second) return;  // final: once
     if (e.type == "task_achieved") {
       for (const auto& r : e.robots) ++stats[r].tasks;
       result.completion_time = e.t;
     }
-    if (e.type == "reqno_changed" && e.reqno) reqno[e.task] = std::max(reqno[e.task], *e.reqno);
+    if (e.type == "reqno_changed" && e.reqno) reqno[e.task] = std::max(reqno[e.task], *e.reqno), restaff = true;
+    if (e.type == "robot_failed") restaff = true;
     if (events_out.is_open()) events_out << to_json_line(e) << '\n';
     result.events.push_back(e);
   };
@@ -167,6 +185,8 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   auto failures = options.failures;
   std::stable_sort(failures.begin(), failures.end(), [](const Failure& a, const Failure& b) { return a.at < b.at; });
   long step_index = 0;
+  DecodeCache decoded;
+  agent::Inbox inbox;
   const long traj_every = options.trajectory_period > 0 ? std::max(1L, std::lround(options.trajectory_period / dt)) : 1;
 
   while (true) {
@@ -174,26 +194,31 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     while (failure_next < failures.size() && failures[failure_next].at <= now + 1e-9) {
       const auto& f = failures[failure_next++];
       if (!dead.insert(f.robot).second) continue;
+      is_dead[static_cast<std::size_t>(std::find(ids.begin(), ids.end(), f.robot) - ids.begin())] = 1;
       world->disable(f.robot);
       log({.t = now, .type = "robot_failed", .robots = {f.robot}});
     }
+    env.refresh(is_dead);
     agent::Outbox out;
+    decoded.clear();
     std::vector<RobotCommand> commands(agents.size());
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (dead.count(ids[i])) continue;
+      if (is_dead[i]) continue;
       commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
       flush(ids[i], out);
     }
-    // Message rounds until quiet, then let deadline-0 auctions close, until nothing more is said.
-    for (int round = 0; round < options.max_rounds; ++round) {
+    // Message rounds until quiet, then let deadline-0 auctions close and agents decide on the
+    // news, until nothing more is said. A robot that committed during the rounds steps again at
+    // this instant (its first command replaces the idle one), so a coalition formed now can
+    // report in place and start now; then the rounds go on.
+    for (int round = 0, restep = 0; round < options.max_rounds; ++round) {
       bool delivered = false;
       for (std::size_t i = 0; i < agents.size(); ++i) {
         auto envelopes = transport->receive(ids[i]);
-        if (dead.count(ids[i]) || envelopes.empty()) continue;
-        std::vector<protocol::Message> inbox;
+        if (is_dead[i] || envelopes.empty()) continue;
+        inbox.clear();
         for (const auto& e : envelopes) {
-          auto d = protocol::decode(e.payload);
-          if (d) inbox.push_back(std::move(*d.message));
+          if (const auto* m = decoded.decode(e.payload)) inbox.push_back(m);
           else ++result.refused;
         }
         delivered = true;
@@ -203,14 +228,23 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
       if (delivered) continue;
       bool said = false;
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        if (dead.count(ids[i])) continue;
+        if (is_dead[i]) continue;
         agents[i]->quiet(now, out);
         said = flush(ids[i], out) || said;
       }
-      if (!said) break;
+      if (said) continue;
+      bool stepped = false;
+      for (std::size_t i = 0; i < agents.size() && restep < options.max_rounds; ++i) {
+        if (is_dead[i] || !agents[i]->wants_step()) continue;
+        commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
+        flush(ids[i], out);
+        stepped = true;
+      }
+      if (!stepped) break;
+      ++restep;
     }
     for (std::size_t i = 0; i < agents.size(); ++i)
-      if (!dead.count(ids[i])) world->command(ids[i], commands[i]);
+      if (!is_dead[i]) world->command(ids[i], commands[i]);
 
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const auto st = world->robot(ids[i]);
@@ -229,14 +263,15 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     if (achieved.size() == mission.size()) {
       result.achieved = true;
       stop = "achieved";
-    } else {
+    } else if (restaff) {
+      restaff = false;
       for (const auto& t : mission.tasks())
         if (!achieved.count(t.id) && !staffable(t, reqno[t.id], *types.at(t.type), team, dead)) {
           stop = "unachievable: no robots left for " + t.id;
           break;
         }
-      if (stop.empty() && now + dt > config.time_limit + 1e-9) stop = "time limit";
     }
+    if (stop.empty() && !result.achieved && now + dt > config.time_limit + 1e-9) stop = "time limit";
     if (tty && (!stop.empty() || std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(250))) {
       last_progress = std::chrono::steady_clock::now();
       std::fprintf(stderr, "\r  t = %9.2f s   tasks %zu/%zu   messages %llu ", now, achieved.size(), mission.size(),
@@ -250,7 +285,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
       break;
     }
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (dead.count(ids[i])) continue;
+      if (is_dead[i]) continue;
       (agents[i]->busy() ? stats[ids[i]].busy : stats[ids[i]].idle) += dt;
     }
     world->step(dt);

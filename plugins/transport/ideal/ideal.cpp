@@ -3,10 +3,10 @@
 // it is the reference the radio emulations are compared against.
 #include <demir/comms/mailbox.hpp>
 #include <demir/comms/radio_model.hpp>
+#include <demir/core/id_index.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace {
 
@@ -19,11 +19,19 @@ class Ideal final : public demir::Transport {
 
   void open(const std::vector<std::string>& robots, const std::vector<std::string>& /*local*/,
             const demir::TransportEnvironment& env, std::uint64_t seed) override {
-    robots_ = robots;
     env_ = &env;
     model_.emplace(radio_, seed);
-    seq_.clear();
-    for (const auto& r : robots_) seq_[r] = 0;
+    // Robots by index (the radio model's), and each one's rank in id order: the mailbox orders
+    // ties between senders as it would by id, without comparing strings per message.
+    index_.clear();
+    for (const auto& r : robots)
+      if (index_.add(r)) (void)model_->intern(r);
+    std::vector<std::uint32_t> by_id(index_.size());
+    for (std::uint32_t i = 0; i < by_id.size(); ++i) by_id[i] = i;
+    std::sort(by_id.begin(), by_id.end(), [&](auto a, auto b) { return index_.id(static_cast<int>(a)) < index_.id(static_cast<int>(b)); });
+    rank_.assign(by_id.size(), 0);
+    for (std::uint32_t k = 0; k < by_id.size(); ++k) rank_[by_id[k]] = k;
+    seq_.assign(index_.size(), 0);
     mailbox_.clear();
     open_ = true;
   }
@@ -33,31 +41,35 @@ class Ideal final : public demir::Transport {
       ++stats_.dropped;  // after close (or before open) nothing is on the air
       return;
     }
-    const auto seq_it = seq_.find(m.from);
-    if (seq_it == seq_.end()) throw demir::InputError("transport 'ideal': sender '" + m.from + "' is not a robot of the team");
-    const std::uint64_t seq = seq_it->second++;
+    const int from = index_.find(m.from);
+    if (from < 0) throw demir::InputError("transport 'ideal': sender '" + m.from + "' is not a robot of the team");
+    const auto sender = static_cast<std::uint32_t>(from);
+    const std::uint64_t seq = seq_[sender]++;
     ++stats_.sent;
     stats_.bytes_sent += m.payload.size();
 
     receivers_.clear();
     if (m.to.empty()) {
-      for (const auto& r : robots_)
-        if (r != m.from) receivers_.push_back(r);
-    } else if (std::find(robots_.begin(), robots_.end(), m.to) != robots_.end()) {
-      receivers_.push_back(m.to);
+      for (std::uint32_t r = 0; r < index_.size(); ++r)
+        if (r != sender) receivers_.push_back(r);
+    } else if (const int to = index_.find(m.to); to >= 0) {
+      receivers_.push_back(static_cast<std::uint32_t>(to));
     } else {
       ++stats_.dropped;  // nobody by that name to hear it
       return;
     }
-    const auto out = model_->transmit(m.from, seq, env_->now(), m.payload.size(), receivers_, *env_);
-    stats_.dropped += out.dropped;
-    for (const auto& c : out.deliveries)
-      for (int k = 0; k < c.copies; ++k) mailbox_.post(c.receiver, c.at, seq, m);
+    model_->transmit(sender, seq, env_->now(), m.payload.size(), receivers_, *env_, outcome_);
+    stats_.dropped += outcome_.dropped;
+    // Every copy shares the payload's buffer (demir::Payload): a broadcast copies no bytes.
+    for (const auto& c : outcome_.deliveries)
+      for (int k = 0; k < c.copies; ++k) mailbox_.post(c.receiver, c.at, seq, rank_[sender], m);
   }
 
   std::vector<demir::Envelope> receive(const std::string& robot) override {
     if (!open_) return {};
-    auto got = mailbox_.take(robot, env_->now());
+    const int r = index_.find(robot);
+    if (r < 0) return {};
+    auto got = mailbox_.take(static_cast<std::uint32_t>(r), env_->now());
     stats_.delivered += got.size();
     return got;
   }
@@ -74,8 +86,10 @@ class Ideal final : public demir::Transport {
   demir::comms::RadioParams radio_;
   std::optional<demir::comms::RadioModel> model_;
   demir::comms::Mailbox mailbox_;
-  std::vector<std::string> robots_, receivers_;
-  std::unordered_map<std::string, std::uint64_t> seq_;
+  demir::IdIndex index_;
+  std::vector<std::uint32_t> rank_, receivers_;
+  std::vector<std::uint64_t> seq_;  // by robot index
+  demir::comms::IndexedOutcome outcome_;
   const demir::TransportEnvironment* env_{nullptr};
   demir::TransportStats stats_;
   bool open_{false};

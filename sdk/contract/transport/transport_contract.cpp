@@ -169,7 +169,7 @@ TEST_F(TransportContract, SameSeedSameDeliveries) {
     if (!make("{loss: 0.5}", {"loss"}, seed)) return log;
     for (int i = 0; i < 300; ++i) transport_->send({i % 2 ? "a" : "b", "", std::to_string(i)});
     for (const char* r : {"a", "b", "c"})
-      for (const auto& m : recv(r)) log.push_back(std::string(r) + "<" + m.from + ":" + m.payload);
+      for (const auto& m : recv(r)) log.push_back(std::string(r) + "<" + m.from + ":" + m.payload.str());
     transport_->close();
     transport_.reset();
     return log;

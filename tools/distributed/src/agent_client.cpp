@@ -25,7 +25,7 @@ std::string team_list(const Team& team) {
   return s;
 }
 
-void fill(control::Reply& reply, agent::Outbox& out, bool busy) {
+void fill(control::Reply& reply, agent::Outbox& out, const agent::Agent& agent) {
   for (const auto& m : out.messages) {
     auto* o = reply.add_messages();
     o->set_to(m.to);
@@ -33,7 +33,8 @@ void fill(control::Reply& reply, agent::Outbox& out, bool busy) {
   }
   for (const auto& e : out.events) to_proto(e, *reply.add_events());
   for (double d : out.decision_us) reply.add_decision_us(d);
-  reply.set_busy(busy);
+  reply.set_busy(agent.busy());
+  reply.set_wants_step(agent.wants_step());
   out = {};
 }
 
@@ -139,7 +140,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
     } else if (req.has_step()) {
       const auto cmd = agent->step(req.step().now(), req.step().dt(), from_proto(req.step().state()), out);
       to_proto(cmd, *reply.mutable_command());
-      fill(reply, out, agent->busy());
+      fill(reply, out, *agent);
     } else if (req.has_receive()) {
       std::vector<protocol::Message> inbox;
       for (const auto& bytes : req.receive().inbox()) {
@@ -148,10 +149,10 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
         else std::fprintf(stderr, "demir agent %s: dropped an inbox message: %s\n", me.id.c_str(), d.error.c_str());
       }
       agent->receive(req.receive().now(), inbox, out);
-      fill(reply, out, agent->busy());
+      fill(reply, out, *agent);
     } else if (req.has_quiet()) {
       agent->quiet(req.quiet().now(), out);
-      fill(reply, out, agent->busy());
+      fill(reply, out, *agent);
     } else {
       reply.set_error("unknown request");
     }

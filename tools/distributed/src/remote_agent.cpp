@@ -45,6 +45,7 @@ bool RemoteAgent::call(double now, control::Request request, agent::Outbox& out,
   for (const auto& e : reply->events()) out.events.push_back(from_proto(e));
   out.decision_us.insert(out.decision_us.end(), reply->decision_us().begin(), reply->decision_us().end());
   busy_ = reply->busy();
+  wants_step_ = reply->wants_step();
   if (reply_out) *reply_out = std::move(*reply);
   return true;
 }
@@ -68,10 +69,10 @@ RobotCommand RemoteAgent::step(double now, double dt, const RobotState& state, a
   return from_proto(reply.command());
 }
 
-void RemoteAgent::receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) {
+void RemoteAgent::receive(double now, const agent::Inbox& inbox, agent::Outbox& out) {
   control::Request r;
   r.mutable_receive()->set_now(now);
-  for (const auto& m : inbox) r.mutable_receive()->add_inbox(protocol::encode(m));
+  for (const auto* m : inbox) r.mutable_receive()->add_inbox(protocol::encode(*m));
   call(now, std::move(r), out);
 }
 

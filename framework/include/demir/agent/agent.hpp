@@ -6,7 +6,11 @@
 //   step(now, dt, state, out)   once per tick: timeouts, heartbeat, execution, selection;
 //                               returns the RobotCommand for the next world step
 //   receive(now, inbox, out)    once per message round with what arrived
-//   quiet(now, out)             when a round delivered nothing: closes deadline-0 auctions
+//   quiet(now, out)             when a round delivered nothing: closes deadline-0 auctions and
+//                               decides again on what the round brought
+//   wants_step()                after the rounds: a commitment made at this instant whose
+//                               execution has not been stepped; the runner steps it again at
+//                               the same instant, so a coalition formed now starts now
 //
 // Everything it says goes into `out` (messages to send, events to log). docs/allocation.md
 // gives every rule it follows.
@@ -47,6 +51,10 @@ struct Outgoing {
   protocol::Message message;
 };
 
+// One round's messages. They are shared, not owned: the runner decodes a broadcast once for
+// all its receivers (and keeps it alive for the round).
+using Inbox = std::vector<const protocol::Message*>;
+
 struct Outbox {
   std::vector<Outgoing> messages;
   std::vector<Event> events;
@@ -61,11 +69,13 @@ class DEMIR_API Agent {
   Agent& operator=(const Agent&) = delete;
 
   RobotCommand step(double now, double dt, const RobotState& state, Outbox& out);
-  void receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out);
+  void receive(double now, const Inbox& inbox, Outbox& out);
+  void receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out);  // owned copies
   void quiet(double now, Outbox& out);
 
   [[nodiscard]] const std::string& id() const { return setup_.spec.id; }
   [[nodiscard]] bool busy() const { return cur_.has_value(); }
+  [[nodiscard]] bool wants_step() const { return cur_ && cur_->exec && !cur_->stepped; }
   [[nodiscard]] std::string current_task() const;
   [[nodiscard]] bool executing() const { return cur_ && cur_->started; }
   [[nodiscard]] const Beliefs& beliefs() const { return beliefs_; }
@@ -82,6 +92,7 @@ class DEMIR_API Agent {
     double cost{0.0};
     bool started{false};     // the coalition was in place: the leader said Start
     bool in_place{false};    // this robot stands where the task begins
+    bool stepped{false};     // its execution has been stepped at least once
     bool ready_sent{false};
     double started_at{0.0};
     std::set<std::string> ready;  // leader: members in place
@@ -111,11 +122,11 @@ class DEMIR_API Agent {
   void emit(Event e, Outbox& out);
   void handle(const protocol::Message& m, Outbox& out);
   void on_announce(const std::string& from, const protocol::Announce& a, Outbox& out);
-  void on_bid(const std::string& from, const protocol::Bid& b);
+  void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
   void on_award(const std::string& from, const protocol::Award& a, Outbox& out);
   void on_reply(const std::string& from, const protocol::Reply& r, Outbox& out);
-  void on_cancel(const std::string& from, const protocol::Cancel& c);
+  void on_cancel(const std::string& from, const protocol::Cancel& c, Outbox& out);
   void on_ready(const std::string& from, const protocol::Ready& r, Outbox& out);
   void on_start(const std::string& from, const protocol::Start& s);
   void on_achieved(const protocol::Achieved& a);
@@ -131,15 +142,22 @@ class DEMIR_API Agent {
   void open_auction(int task, std::vector<std::string> keep, Outbox& out);
   void close_auction(std::uint64_t id, Outbox& out);
   void cancel_auction(std::uint64_t id, const std::string& reason, Outbox& out);
+  // A fresh auction, not yet awarded, that lost a same-task conflict: cancelled like any other,
+  // but the Cancel goes only to its bidders (docs/allocation.md, Same-task conflicts).
+  void withdraw_auction(std::uint64_t id, const std::string& reason, Outbox& out);
   void award(OwnAuction& a, Outbox& out);
   void formed(std::uint64_t id, Outbox& out);
   void maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out);
+  void bid_in_best(int task, Outbox& out);  // the best open heard auction for the task
+  void forget_outranked(const std::string& auctioneer, std::uint64_t auction);
+  void rank_announces(const Inbox& inbox);  // fills round_best_
   void join(int task, Outbox& out);  // act on a `join` decision (Algorithm 3)
   [[nodiscard]] bool defers_announce(int task) const;  // a lower-id free robot would announce it
   void announce_deferred(Outbox& out);
   void commit(int task, const std::string& auctioneer, std::uint64_t auction, std::vector<std::string> members,
               double cost, bool as_next);
   void maybe_start(Outbox& out);
+  void take_leader(Commitment& c, const std::string& leader, Outbox& out);  // the coalition's leader changed
   void recruit(const std::string& reason, Outbox& out);
   void finish_current(Outbox& out);
 
@@ -174,6 +192,7 @@ class DEMIR_API Agent {
   RobotState state_;
   std::uint64_t seq_{0};
   double next_heartbeat_{0.0};
+  double silent_since_{-1e300};  // the earliest last-heard time of a robot alive at the last scan
   bool dirty_{true};  // beliefs changed since the last decision
   std::optional<Commitment> cur_, next_;
   std::map<std::uint64_t, OwnAuction> auctions_;
@@ -202,6 +221,12 @@ class DEMIR_API Agent {
   // the coalition it announced, even when the auctioneer is not a member (issue 4).
   std::map<int, std::pair<std::string, std::uint64_t>> award_of_;
   std::map<int, double> join_asked_;  // task → earliest time to send it another join request
+  // Own auctions withdrawn after a same-task conflict: a late bid in one gets a Cancel back
+  // (its bidder did not hear the winner's announce). Ids only grow: a bounded window.
+  std::set<std::uint64_t> withdrawn_;
+  // The best announce per task in the inbox being handled (task → auctioneer, auction): a bid in
+  // any other announce of that task would be wasted.
+  std::map<std::string, std::pair<std::string, std::uint64_t>, std::less<>> round_best_;
 };
 
 }  // namespace demir::agent

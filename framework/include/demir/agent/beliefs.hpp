@@ -4,6 +4,7 @@
 // heard time. The task/robot part is kept directly as the selection's BeliefSnapshot, so a
 // decision needs no copy; what selection does not need sits in parallel vectors.
 #include <demir/core/geometry.hpp>
+#include <demir/core/id_index.hpp>
 #include <demir/selection/belief_snapshot.hpp>
 
 #include <array>
@@ -21,6 +22,11 @@ struct RobotNews {
   double status_time{-1.0}; // s, time stamp of the newest status applied (older ones are stale)
   bool executing{false};
   bool presumed_failed{false};
+  // How much of its Status's achieved list (append-only: the order it learned them) was applied,
+  // and the last entry then, so a keepalive costs only its new entries (on big teams every robot
+  // applies every robot's statuses).
+  std::size_t achieved_applied{0};
+  std::string achieved_last;
 };
 
 class Beliefs {
@@ -31,8 +37,8 @@ class Beliefs {
   [[nodiscard]] const selection::BeliefSnapshot& snapshot() const { return snap_; }
   [[nodiscard]] const Mission& mission() const { return *snap_.mission; }
 
-  [[nodiscard]] int task_index(const std::string& id) const { return snap_.mission->find(id); }
-  [[nodiscard]] int robot_index(const std::string& id) const;
+  [[nodiscard]] int task_index(std::string_view id) const { return snap_.mission->find(id); }
+  [[nodiscard]] int robot_index(std::string_view id) const { return robot_index_.find(id); }
   [[nodiscard]] const std::string& robot_id(int index) const { return snap_.robots[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] const std::string& task_id(int index) const { return mission().tasks()[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] selection::TaskBelief& task(int index) { return snap_.tasks[static_cast<std::size_t>(index)]; }
@@ -47,6 +53,8 @@ class Beliefs {
 
   // Final: returns false when it already was achieved.
   bool mark_achieved(int task);
+  // Every task believed achieved, in the order this robot learned it (only ever grows).
+  [[nodiscard]] const std::vector<int>& achieved_in_order() const { return achieved_order_; }
   // The task is executed (or being gathered for) by `members` (robot ids); ignored once achieved.
   void mark_in_execution(int task, const std::vector<std::string>& members, double cost, double eta);
   // Nobody executes it any more; ignored once achieved.
@@ -68,12 +76,13 @@ class Beliefs {
  private:
   selection::BeliefSnapshot snap_;
   std::vector<RobotNews> news_;
-  std::unordered_map<std::string, int> robot_index_;
+  IdIndex robot_index_;
   struct Seen {
     std::uint64_t top{0};  // highest seq seen; bit (s % kSeenWindow) marks s in (top - window, top]
     std::array<std::uint64_t, kSeenWindow / 64> bits{};
   };
   std::vector<Seen> seen_;  // by robot index
+  std::vector<int> achieved_order_;
 };
 
 }  // namespace demir::agent

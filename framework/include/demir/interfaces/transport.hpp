@@ -4,6 +4,7 @@
 // decides who receives what and when (range, loss, latency, bandwidth).
 // The runner calls deliver-side functions with simulated time; units: seconds, metres, bytes.
 #include <demir/core/geometry.hpp>
+#include <demir/interfaces/payload.hpp>
 #include <demir/plugin/plugin.hpp>
 
 #include <cstdint>
@@ -16,7 +17,7 @@ namespace demir {
 struct Envelope {
   std::string from;     // sender robot id
   std::string to;       // receiver robot id; "" = broadcast to every robot in range
-  std::string payload;  // encoded message bytes
+  Payload payload;      // encoded message bytes, shared by the copies of one send
 };
 
 struct TransportStats {

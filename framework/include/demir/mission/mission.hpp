@@ -1,5 +1,6 @@
 #pragma once
 // A mission is a DAG of tasks (conjunctive arcs = precedence) plus the scenario it acts on.
+#include <demir/core/id_index.hpp>
 #include <demir/mission/scenario.hpp>
 #include <demir/mission/task.hpp>
 
@@ -24,7 +25,7 @@ class DEMIR_API Mission {
   [[nodiscard]] std::size_t size() const { return tasks_.size(); }
 
   // Dense index of a task id, or -1. Rebuilt by index().
-  [[nodiscard]] int find(const std::string& id) const;
+  [[nodiscard]] int find(std::string_view id) const { return by_id_.find(id); }
   // Rebuilds the id index and the predecessor/successor lists; call after editing tasks.
   // Throws InputErrors for duplicate ids, unknown dependencies and cycles (the cycle printed).
   void index();
@@ -37,7 +38,7 @@ class DEMIR_API Mission {
 
  private:
   std::vector<Task> tasks_;
-  std::unordered_map<std::string, int> by_id_;
+  IdIndex by_id_;
   std::vector<std::vector<int>> preds_, succs_;
   std::vector<int> topo_;
 };

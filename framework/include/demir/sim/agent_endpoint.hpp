@@ -15,10 +15,13 @@ class DEMIR_API AgentEndpoint {
  public:
   virtual ~AgentEndpoint();
   virtual RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) = 0;
-  virtual void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) = 0;
+  virtual void receive(double now, const agent::Inbox& inbox, agent::Outbox& out) = 0;
   virtual void quiet(double now, agent::Outbox& out) = 0;
   // Whether the agent holds a task after the last call (the summary's busy/idle split).
   [[nodiscard]] virtual bool busy() const = 0;
+  // Whether, after the last call, it holds a commitment made at this instant whose execution
+  // has not been stepped (Agent::wants_step): the runner steps it again at the same instant.
+  [[nodiscard]] virtual bool wants_step() const = 0;
 };
 
 // The agent in this process.
@@ -28,11 +31,12 @@ class DEMIR_API LocalAgent final : public AgentEndpoint {
   RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) override {
     return agent_.step(now, dt, state, out);
   }
-  void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) override {
+  void receive(double now, const agent::Inbox& inbox, agent::Outbox& out) override {
     agent_.receive(now, inbox, out);
   }
   void quiet(double now, agent::Outbox& out) override { agent_.quiet(now, out); }
   [[nodiscard]] bool busy() const override { return agent_.busy(); }
+  [[nodiscard]] bool wants_step() const override { return agent_.wants_step(); }
   [[nodiscard]] agent::Agent& agent() { return agent_; }
 
  private:

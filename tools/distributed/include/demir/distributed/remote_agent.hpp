@@ -18,9 +18,10 @@ class RemoteAgent final : public sim::AgentEndpoint {
   void start(const Pose2& start, bool spatial);
 
   RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) override;
-  void receive(double now, const std::vector<protocol::Message>& inbox, agent::Outbox& out) override;
+  void receive(double now, const agent::Inbox& inbox, agent::Outbox& out) override;
   void quiet(double now, agent::Outbox& out) override;
   [[nodiscard]] bool busy() const override { return busy_; }
+  [[nodiscard]] bool wants_step() const override { return wants_step_; }
   [[nodiscard]] bool dead() const { return dead_; }
 
  private:
@@ -31,6 +32,7 @@ class RemoteAgent final : public sim::AgentEndpoint {
   WorldServer& server_;
   std::string robot_;
   bool busy_{false};
+  bool wants_step_{false};
   bool dead_{false};
 };
 

@@ -25,6 +25,8 @@ set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/broken_plugins)
 demir_add_plugin(contract_broken_task SOURCES broken/broken_task_type.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 demir_add_plugin(contract_broken_cost SOURCES broken/broken_cost_function.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 demir_add_plugin(contract_broken_restore SOURCES broken/broken_restore.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
+demir_add_plugin(contract_broken_oversized_state SOURCES broken/broken_oversized_state.cpp NO_INSTALL
+                 OUTPUT_DIRECTORY ${broken_dir})
 function(sdk_contract_must_catch suite plugin case)
   add_test(NAME sdk.contract_catches.${case}
     COMMAND ${suite} --plugin ${plugin} --plugin-dir ${broken_dir} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR} ${ARGN}
@@ -40,6 +42,13 @@ endforeach()
 # A restore() that says yes and takes up nothing, on a type that otherwise keeps the contract.
 sdk_contract_must_catch(demir_task_type_contract contract-broken-restore TaskTypeContract.RestoredStateContinuesToCompletion
                         --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_restore_fixture.yaml)
+# A state restore() takes up, but too long for a status message: no peer could resume from it.
+add_test(NAME sdk.contract_catches.OversizedSavedState
+  COMMAND demir_task_type_contract --plugin contract-broken-oversized-state --plugin-dir ${broken_dir}
+          --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR} --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_oversized_state_fixture.yaml
+          --gtest_filter=TaskTypeContract.RestoredStateContinuesToCompletion)
+set_tests_properties(sdk.contract_catches.OversizedSavedState PROPERTIES LABELS sdk
+  PASS_REGULAR_EXPRESSION "too long for a status message.*\\[  FAILED  \\] TaskTypeContract.RestoredStateContinuesToCompletion ")
 foreach(case IN ITEMS FiniteAndNonNegativeEverywhere NeverFallsFartherAway SameAnswerOnEveryRobot RefusesUnknownParameters)
   sdk_contract_must_catch(demir_cost_function_contract contract-broken-cost CostFunctionContract.${case})
 endforeach()

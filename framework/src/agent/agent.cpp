@@ -88,7 +88,10 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
     auto& c = *cur_;
     auto& curcs = beliefs_.snapshot().curcs;
     c.exec->set_capacity(curcs);
+    if (!c.exec->begun()) c.exec->resume_from(beliefs_.saved(c.task));  // docs/allocation.md, Resuming
     const Progress p = c.exec->step(state, dt);
+    if (const auto r = c.exec->take_resumed())
+      emit({.type = "task_resumed", .task = task(c.task).id, .robots = {id()}, .by = r->robot}, out);
     if (c.exec->capacity() != curcs) curcs = c.exec->capacity(), dirty_ = true;  // Progress::capacity_delta
     cmd = c.exec->last_command();
     const int reqno = beliefs_.task(c.task).reqno;
@@ -98,6 +101,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
       send("", protocol::Failed{task(c.task).id, c.members, reason}, out);
       retry_after_[c.task] = now + setup_.config.heartbeat_period;
       beliefs_.mark_open(c.task);
+      beliefs_.forget_saved(c.task, now);  // a failed execution is not resumed
       finish_current(out);
     } else if (p.reqno_needed > reqno) {
       emit({.type = "reqno_changed", .task = task(c.task).id, .robots = {id()}, .reqno = p.reqno_needed,

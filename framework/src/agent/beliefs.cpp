@@ -9,6 +9,7 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
   snap_.mission = &mission;
   snap_.costs = &costs;
   snap_.tasks.resize(mission.size());
+  saved_.resize(mission.size());
   for (std::size_t i = 0; i < mission.size(); ++i) snap_.tasks[i].reqno = mission.tasks()[i].reqno();
   for (const auto& r : team.robots) {
     selection::RobotBelief b;
@@ -84,6 +85,17 @@ std::vector<int> Beliefs::mark_failed(int robot) {
     if (c.empty()) mark_open(static_cast<int>(t));
   }
   return lost;
+}
+
+void Beliefs::keep_saved(int t, SavedExecution saved) {
+  auto& kept = saved_[static_cast<std::size_t>(t)];
+  if (saved.time < kept.time) return;
+  kept = std::move(saved);
+}
+
+void Beliefs::forget_saved(int t, double time) {
+  auto& kept = saved_[static_cast<std::size_t>(t)];
+  kept = {{}, {}, std::max(kept.time, time)};
 }
 
 bool Beliefs::first_time(int robot, std::uint64_t seq) {

@@ -1,5 +1,7 @@
 #include <demir/agent/executor.hpp>
 
+#include <exception>
+
 namespace demir::agent {
 
 Executor::Executor(const TaskType& type, const Task& task, const RobotSpec& spec, const BeliefView& view,
@@ -18,6 +20,17 @@ Progress Executor::step(const RobotState& state, double dt) {
       p.status = Progress::Status::failed;
       p.detail = "task type returned no execution";
       return p;
+    }
+    if (!resume_.state.empty()) {
+      bool ok = false;
+      try {
+        ok = exec_->restore(resume_.state);
+      } catch (const std::exception&) {
+        exec_ = type_.start(ctx_.task(), ctx_);  // the state came from a peer: a throw is a refusal
+      }
+      if (ok) resumed_ = std::move(resume_);
+      resume_ = {};
+      if (!exec_) return step(state, dt);  // start() gave nothing this time: reported as above
     }
   }
   const Progress p = exec_->step(ctx_);

@@ -487,6 +487,7 @@ void Agent::on_stop(const std::string& from, const protocol::Stop& s) {
 }
 
 void Agent::on_failed(const std::string& from, const protocol::Failed& f) {
+  if (const int t = beliefs_.task_index(f.task); t >= 0) beliefs_.forget_saved(t, now_);  // not resumed
   on_stop(from, protocol::Stop{f.task, f.members, f.reason});
 }
 

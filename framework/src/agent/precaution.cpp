@@ -38,8 +38,11 @@ void Agent::heartbeat(Outbox& out) {
       s.task = task(cur_->task).id;
       s.executing = cur_->started;
       const auto& b = beliefs_.task(cur_->task);
+      std::string saved = cur_->exec ? cur_->exec->save() : std::string();
+      // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).
+      if (cur_->started) beliefs_.keep_saved(cur_->task, {saved, id(), now_});
       s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
-                         cur_->cost, b.reqno, cur_->members});
+                         cur_->cost, b.reqno, cur_->members, std::move(saved)});
     }
     for (std::size_t t = 0; t < setup_.mission->size(); ++t)
       if (beliefs_.achieved(static_cast<int>(t))) s.achieved.push_back(setup_.mission->tasks()[t].id);
@@ -144,6 +147,8 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   for (const auto& ti : s.tasks)
     if (ti.id == s.task) info = &ti;
   if (!info) return;
+  // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.
+  if (s.executing && contains(info->members, from)) beliefs_.keep_saved(t, {info->saved, from, sent});
   if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;
   // Two coalitions holding the same task (a partition let both form): the cheaper goes on
   // (equal: the one with the lower lowest member id), whether they have started or not yet.

@@ -77,6 +77,7 @@ void to_wire(const Body& body, wire::WireMessage& w) {
             auto* ti = m->add_tasks();
             ti->set_id(t.id), ti->set_state(t.state), ti->set_eta(t.eta), ti->set_cost(t.cost);
             ti->set_reqno(t.reqno), put(ti->mutable_members(), t.members);
+            if (t.saved.size() <= kMaxSavedStateBytes) ti->set_saved(t.saved);  // else: the peer starts afresh
           }
           put(m->mutable_achieved(), b.achieved);
         }
@@ -152,7 +153,8 @@ std::optional<Body> from_wire(const wire::WireMessage& w, std::string& error) {
       for (const auto& t : m.tasks()) {
         if (t.id().empty() || t.state() < 0 || t.state() > 2) return bad("status with a bad task entry");
         if (!sane(t.eta()) || !sane(t.cost())) return bad("status with a non-numeric eta or cost");
-        s.tasks.push_back({t.id(), t.state(), t.eta(), t.cost(), t.reqno(), strings(t.members())});
+        s.tasks.push_back({t.id(), t.state(), t.eta(), t.cost(), t.reqno(), strings(t.members()),
+                           t.saved().size() <= kMaxSavedStateBytes ? t.saved() : std::string()});
       }
       return s;
     }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace {
 
@@ -58,6 +59,9 @@ class CleanExecution final : public demir::TaskExecution {
       return p;
     }
     const auto& st = ctx.state();
+    // A restored in_place was the saver's, who may be another robot standing elsewhere: the
+    // approach below checks it again (and is done at once where the saver stood).
+    if (std::exchange(recheck_place_, false)) in_place_ = false;
     if (!in_place_) {
       const auto cmd = go_->step(st);
       if (go_->done()) {
@@ -112,7 +116,7 @@ class CleanExecution final : public demir::TaskExecution {
     }
     if (path.next_waypoint() != next) return false;
     cover_ = std::move(path);
-    in_place_ = in_place;
+    in_place_ = in_place, recheck_place_ = true;
     return true;
   }
 
@@ -128,6 +132,7 @@ class CleanExecution final : public demir::TaskExecution {
   std::optional<demir::control::FollowPath> cover_;
   std::optional<demir::control::GoToPose> go_;
   bool in_place_{false};
+  bool recheck_place_{false};  // restored: in_place_ is the saver's
 };
 
 class Clean final : public demir::TaskType {

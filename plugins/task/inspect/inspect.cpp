@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace {
 
@@ -37,6 +38,9 @@ class InspectExecution final : public demir::TaskExecution {
   Progress step(demir::ExecutionContext& ctx) override {
     Progress p;
     const auto& st = ctx.state();
+    // A restored in_place was the saver's, who may be another robot standing elsewhere: the
+    // approach below checks it again (and is done at once where the saver stood).
+    if (std::exchange(recheck_place_, false)) in_place_ = false;
     if (!in_place_ && ctx.spatial()) {
       const auto cmd = go_->step(st);
       if (!go_->done()) {
@@ -78,7 +82,7 @@ class InspectExecution final : public demir::TaskExecution {
     const bool in_place = s.flag("in_place");
     const double dwelled = s.number("dwelled");
     if (!s.ok() || dwelled < 0.0) return false;
-    in_place_ = in_place, dwelled_ = dwelled;
+    in_place_ = in_place, dwelled_ = dwelled, recheck_place_ = true;
     return true;
   }
 
@@ -94,6 +98,7 @@ class InspectExecution final : public demir::TaskExecution {
   demir::planning::StuckMonitor stuck_;
   std::optional<demir::control::GoToPose> go_;
   bool in_place_{false};
+  bool recheck_place_{false};  // restored: in_place_ is the saver's
   double dwelled_{0.0};
 };
 

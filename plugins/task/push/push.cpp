@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace {
 
@@ -99,6 +100,9 @@ class PushExecution final : public demir::TaskExecution {
     p.fraction = *start_ > 0.0 ? std::clamp(1.0 - left / *start_, 0.0, 0.99) : 0.0;
     push_->observe(*box);
     const auto& st = ctx.state();
+    // A restored in_place was the saver's, who may be another robot standing elsewhere: the
+    // approach below checks it again (and is done at once where the saver stood).
+    if (std::exchange(recheck_place_, false)) in_place_ = false;
     if (!in_place_) {
       const auto cmd = push_->step(st);
       if (push_->phase() == demir::control::PushObject::Phase::push) {
@@ -150,7 +154,7 @@ class PushExecution final : public demir::TaskExecution {
     const bool in_place = s.flag("in_place");
     const double still = s.number("still");
     if (!s.ok() || still < 0.0) return false;
-    in_place_ = in_place, pushed_still_ = still;
+    in_place_ = in_place, pushed_still_ = still, recheck_place_ = true;
     return true;
   }
 
@@ -179,6 +183,7 @@ class PushExecution final : public demir::TaskExecution {
   std::optional<demir::Vec2> anchor_;
   double pushed_still_{0.0};
   bool in_place_{false};
+  bool recheck_place_{false};  // restored: in_place_ is the saver's
 };
 
 class Push final : public demir::TaskType {

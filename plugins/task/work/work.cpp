@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace {
 
@@ -29,6 +30,9 @@ class WorkExecution final : public demir::TaskExecution {
 
   demir::Progress step(demir::ExecutionContext& ctx) override {
     demir::Progress p;
+    // A restored in_place was true where the saver stood; the robot resuming may be elsewhere.
+    if (std::exchange(check_place_, false) && in_place_ && spec_.location && ctx.spatial())
+      in_place_ = (*spec_.location - ctx.state().pose.position).norm() <= tolerance_;
     if (!in_place_) in_place_ = !spec_.location || !ctx.spatial() || drive(ctx);
     if (!in_place_) {
       p.detail = "going to the work location";
@@ -65,7 +69,8 @@ class WorkExecution final : public demir::TaskExecution {
     const double worked = s.number("worked");
     const bool in_place = s.flag("in_place");
     if (!s.ok() || worked < 0.0) return false;
-    worked_ = worked, in_place_ = in_place;
+    // The work done so far persists whoever resumes it; being in place is checked again.
+    worked_ = worked, in_place_ = in_place, check_place_ = true;
     return true;
   }
 
@@ -97,6 +102,7 @@ class WorkExecution final : public demir::TaskExecution {
   double tolerance_;
   double heading_tolerance_;
   bool in_place_{false};
+  bool check_place_{false};  // restored: in_place_ is the saver's
   double worked_{0.0};
 };
 

@@ -2,10 +2,12 @@
 // its relinfo checks accept the valid task and refuse each invalid one at FILE:LINE:COL; its
 // default cost function gives sane costs; the valid task is achieved by a coalition on the
 // fixture's world within the time limit; removing the object it works on makes it fail; what
-// save() reports is deterministic; and a state saved mid-execution, restored into a fresh
-// execution, continues to completion.
+// save() reports is deterministic; and a state saved mid-execution, carried in a Status
+// message through the wire codec as a peer would receive it, restored into a fresh execution,
+// continues to completion.
 #include <demir/interfaces/cost_function.hpp>
 #include <demir/interfaces/task_type.hpp>
+#include <demir/protocol/codec.hpp>
 #include <demir/sdk/contract/coalition_run.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 #include <demir/sdk/contract/task_fixture.hpp>
@@ -42,6 +44,27 @@ void collect_objects(const YAML::Node& n, const demir::Scenario& s, std::vector<
   } else if (n.IsMap()) {
     for (const auto& kv : n) collect_objects(kv.second, s, out);
   }
+}
+
+// Each member's saved state as a peer gets it: in the TaskInfo of the member's Status, encoded
+// to bytes and decoded again (a state over kMaxSavedStateBytes does not survive the trip).
+std::vector<std::string> through_status(const std::vector<std::string>& saved, const std::string& task) {
+  std::vector<std::string> out;
+  for (std::size_t m = 0; m < saved.size(); ++m) {
+    demir::protocol::Status status;
+    status.task = task, status.executing = true;
+    status.tasks.push_back({task, 1, 10.0, 1.0, 1, {"m" + std::to_string(m)}, saved[m]});
+    const std::string bytes = demir::protocol::encode({demir::protocol::kProtocolVersion, "m" + std::to_string(m), 1,
+                                                       1.0, std::move(status)});
+    const auto decoded = demir::protocol::decode(bytes);
+    if (!decoded) {
+      ADD_FAILURE() << "the status carrying member " << m << "'s state was refused: " << decoded.error;
+      out.emplace_back();
+      continue;
+    }
+    out.push_back(std::get<demir::protocol::Status>(decoded.message->body).tasks.at(0).saved);
+  }
+  return out;
 }
 
 class TaskTypeContract : public ::testing::Test {
@@ -204,6 +227,14 @@ TEST_F(TaskTypeContract, RestoredStateContinuesToCompletion) {
       saved = first.saved();
     }
     if (std::all_of(saved.begin(), saved.end(), [](const std::string& x) { return x.empty(); })) continue;
+    for (std::size_t m = 0; m < saved.size(); ++m)
+      EXPECT_LE(saved[m].size(), demir::protocol::kMaxSavedStateBytes)
+          << "member " << m << "'s state is too long for a status message: peers never receive it";
+    // What a robot taking the task over has: the state as its peer's status brought it.
+    const auto received = through_status(saved, fixture_.valid.id);
+    for (std::size_t m = 0; m < saved.size(); ++m)
+      EXPECT_EQ(received[m], saved[m]) << "member " << m << "'s state did not survive the status message";
+    saved = received;
     // A fresh execution for each member, where the first run left the world, takes up the state.
     CoalitionRun resumed(*type_, fixture_.valid, *w.model, fixture_.scenario, w.team, fixture_.time_step);
     ASSERT_TRUE(resumed.started());

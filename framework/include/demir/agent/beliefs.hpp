@@ -3,6 +3,7 @@
 // precinfo and coalition, and every other robot's last known position, commitment and last
 // heard time. The task/robot part is kept directly as the selection's BeliefSnapshot, so a
 // decision needs no copy; what selection does not need sits in parallel vectors.
+#include <demir/agent/saved_execution.hpp>
 #include <demir/core/geometry.hpp>
 #include <demir/selection/belief_snapshot.hpp>
 
@@ -65,6 +66,14 @@ class Beliefs {
   static constexpr std::size_t kSeenWindow = 1024;
   bool first_time(int robot, std::uint64_t seq);
 
+  // Resuming (docs/allocation.md): the newest execution state a member of the task's executing
+  // coalition reported. keep_saved ignores one older than what is kept (a reordered status);
+  // forget_saved drops it when an execution failed at `time`, so nobody resumes a failed
+  // execution (and a status sent before the failure, arriving late, does not bring it back).
+  void keep_saved(int task, SavedExecution saved);
+  void forget_saved(int task, double time);
+  [[nodiscard]] const SavedExecution& saved(int task) const { return saved_[static_cast<std::size_t>(task)]; }
+
  private:
   selection::BeliefSnapshot snap_;
   std::vector<RobotNews> news_;
@@ -74,6 +83,7 @@ class Beliefs {
     std::array<std::uint64_t, kSeenWindow / 64> bits{};
   };
   std::vector<Seen> seen_;  // by robot index
+  std::vector<SavedExecution> saved_;  // by task index
 };
 
 }  // namespace demir::agent

@@ -14,6 +14,9 @@ namespace demir::protocol {
 inline constexpr std::uint32_t kProtocolVersion = 1;
 // Larger payloads are refused before parsing: a status of a 1000-task mission is ~60 KiB.
 inline constexpr std::size_t kMaxMessageBytes = 256 * 1024;
+// A TaskInfo's saved execution state longer than this is left out when encoding (and dropped
+// when decoding): the receiver starts that task afresh instead of the status growing unbounded.
+inline constexpr std::size_t kMaxSavedStateBytes = 4 * 1024;
 
 struct Announce {
   std::string task;
@@ -99,6 +102,7 @@ struct TaskInfo {
   double cost{0.0};
   int reqno{1};
   std::vector<std::string> members;
+  std::string saved{};  // the sender's TaskExecution::save(), "" = none (at most kMaxSavedStateBytes)
   bool operator==(const TaskInfo&) const = default;
 };
 struct Status {

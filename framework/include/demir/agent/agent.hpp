@@ -75,7 +75,7 @@ class DEMIR_API Agent {
 
   [[nodiscard]] const std::string& id() const { return setup_.spec.id; }
   [[nodiscard]] bool busy() const { return cur_.has_value(); }
-  [[nodiscard]] bool wants_step() const { return cur_ && cur_->exec && !cur_->stepped; }
+  [[nodiscard]] bool wants_step() const { return cur_ && cur_->exec && !cur_->exec->begun(); }
   [[nodiscard]] std::string current_task() const;
   [[nodiscard]] bool executing() const { return cur_ && cur_->started; }
   [[nodiscard]] const Beliefs& beliefs() const { return beliefs_; }
@@ -92,7 +92,6 @@ class DEMIR_API Agent {
     double cost{0.0};
     bool started{false};     // the coalition was in place: the leader said Start
     bool in_place{false};    // this robot stands where the task begins
-    bool stepped{false};     // its execution has been stepped at least once
     bool ready_sent{false};
     double started_at{0.0};
     std::set<std::string> ready;  // leader: members in place

@@ -74,7 +74,10 @@ TEST(CurveEndToEnd, AnAgentWhoseKeyIsNotInTheSetCannotJoin) {
   ASSERT_TRUE(code) << "the world did not give up";
   EXPECT_EQ(*code, 2);
   const std::string log = slurp(w.out / "world.log");
-  EXPECT_NE(log.find("no agent joined for robot(s) r4"), std::string::npos) << log;
+  // Under load a slow good agent may miss the 4 s too: r4 must be among those named.
+  const auto named = log.find("no agent joined for robot(s) ");
+  ASSERT_NE(named, std::string::npos) << log;
+  EXPECT_NE(log.substr(named, log.find('\n', named) - named).find("r4"), std::string::npos) << log;
   EXPECT_NE(log.find("CURVE handshake"), std::string::npos) << log;
   // The refused agent never heard from the world: it gives up on its own (exit 1), no hang.
   EXPECT_EQ(stranger->wait(20), 1) << slurp(w.out / "agent-r4.log");

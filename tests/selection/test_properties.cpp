@@ -266,6 +266,32 @@ TEST(Properties, RepairEqualsRebuild) {
   }
 }
 
+// A predecessor and its successor achieved between two decisions (one message round can bring
+// both): the successor's own successors must become active. The repair once refreshed the
+// successor while counting its predecessor, saw it "already achieved" when its own turn came,
+// and never told its successors (PSPLIB j301_7 stalled forever on this).
+TEST(Properties, PolicyRepairSeesAChainAchievedAtOnce) {
+  Mission m;
+  m.add(task("a", {slot({"x"})}));
+  m.add(task("b", {slot({"x"})}, {"a"}));
+  m.add(task("c", {slot({"x"})}, {"b"}));
+  m.index();
+  TableCosts costs;
+  costs.costs = {1, 1, 1};
+  costs.joins = {1, 1, 1};
+  BeliefSnapshot s = snapshot(m, {robot("r0", {"x"}), robot("r1", {"x"})}, 0, costs);
+  auto policy = make_selection_policy("dptss", Params());
+  EXPECT_EQ(policy->decide(s).task, 0);
+  s.tasks[0].precinfo.state = TaskState::achieved;
+  s.tasks[1].precinfo.state = TaskState::achieved;
+  const Decision d = policy->decide(s);
+  DptssSelector fresh;
+  fresh.rebuild(s);
+  EXPECT_EQ(d, fresh.decide(s));
+  EXPECT_EQ(d.task, 2) << "c's predecessors are all achieved: it is active";
+  EXPECT_EQ(d.active, 1u);
+}
+
 // The `dptss` policy repairs its selector from what changed in the snapshot since its last
 // call (docs/dptss.md, "The agent's call pattern"). Here nobody tells it what changed: each step
 // edits the snapshot in place, sometimes several things at once (as a message round does), and

@@ -72,6 +72,11 @@ struct DptssSelector::State {
   int current{-1};
   std::vector<std::uint32_t> cls;
   std::vector<std::int32_t> unmet;  // direct predecessors not achieved
+  // Achieved-ness as counted in the successors' `unmet`. Not the kAchieved flag: refreshing a
+  // successor sets its flag, and its own successors must still be told (several tasks achieved
+  // between two decisions, a predecessor and its successor among them: j301_7 stalled so).
+  std::vector<char> counted;
+  std::vector<int> work;
   std::vector<std::uint8_t> flags;
   std::vector<double> cost_key;     // key of the task in `actives` (valid while active)
   std::vector<double> pct_key;      // -P_ct, key of the task in `crit` (valid while critical)
@@ -196,6 +201,7 @@ void DptssSelector::rebuild_sets(const BeliefSnapshot& s) {
   st.current = s.current_task();
   st.cls.assign(g.n, 0);
   st.unmet.assign(g.n, 0);
+  st.counted.assign(g.n, 0);
   st.flags.assign(g.n, 0);
   st.cost_key.assign(g.n, 0.0);
   st.pct_key.assign(g.n, 0.0);
@@ -208,6 +214,7 @@ void DptssSelector::rebuild_sets(const BeliefSnapshot& s) {
     for (std::uint32_t e = g.pred_off[i]; e < g.pred_off[i + 1]; ++e)
       u += s.tasks[g.preds[e]].state() != TaskState::achieved;
     st.unmet[i] = u;
+    st.counted[i] = s.tasks[i].state() == TaskState::achieved;
     const int t = static_cast<int>(i);
     const std::uint8_t f = st.compute_flags(s, t, options_.critical_threshold);
     st.flags[i] = f;
@@ -232,17 +239,23 @@ void DptssSelector::on_task_changed(const BeliefSnapshot& s, int task) {
   State& st = *state_;
   const MissionGraph& g = *st.g;
   const double thr = options_.critical_threshold;
-  // Refreshes one task; when its achieved-ness changed, its successors' counts too.
-  const auto update = [&](int i) {
-    const auto u = static_cast<std::size_t>(i);
-    const bool was = st.flags[u] & kAchieved;
-    st.refresh(s, i, thr);
-    const bool is = st.flags[u] & kAchieved;
-    if (was == is) return;
-    for (std::uint32_t e = g.succ_off[u]; e < g.succ_off[u + 1]; ++e) {
-      const std::uint32_t v = g.succs[e];
-      st.unmet[v] += is ? -1 : 1;
-      st.refresh(s, static_cast<int>(v), thr);
+  // Refreshes one task; when its achieved-ness changed, its successors' counts and theirs in
+  // turn (each task's count flips at most once a call).
+  const auto update = [&](int first) {
+    st.work.assign(1, first);
+    while (!st.work.empty()) {
+      const int i = st.work.back();
+      st.work.pop_back();
+      const auto u = static_cast<std::size_t>(i);
+      st.refresh(s, i, thr);
+      const bool is = st.flags[u] & kAchieved;
+      if (static_cast<bool>(st.counted[u]) == is) continue;
+      st.counted[u] = is;
+      for (std::uint32_t e = g.succ_off[u]; e < g.succ_off[u + 1]; ++e) {
+        const std::uint32_t v = g.succs[e];
+        st.unmet[v] += is ? -1 : 1;
+        st.work.push_back(static_cast<int>(v));
+      }
     }
   };
   // Self's own commitment changes which task counts as "in execution by others".
@@ -445,7 +458,7 @@ std::size_t DptssSelector::memory_bytes() const {
   if (!state_) return sizeof(*this);
   const State& st = *state_;
   return sizeof(*this) + sizeof(State) + st.g->memory_bytes() + st.classes.memory_bytes() +
-         st.cls.capacity() * sizeof(std::uint32_t) + st.unmet.capacity() * sizeof(std::int32_t) +
+         st.cls.capacity() * sizeof(std::uint32_t) + st.unmet.capacity() * sizeof(std::int32_t) + st.counted.capacity() +
          st.flags.capacity() + (st.cost_key.capacity() + st.pct_key.capacity()) * sizeof(double) +
          (st.actives.capacity() + st.crit.capacity()) * sizeof(Keyed) + st.joinable.capacity() * sizeof(int);
 }

@@ -276,6 +276,18 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& 
   award_of_[t] = {from, a.auction};
   dirty_ = true;
   if (!contains(a.members, id())) {
+    // Replaced (the auctioneer took our reply for a decline, or a retransmission crossed it):
+    // the commitment that Award gave is void.
+    for (auto* slot : {&cur_, &next_})
+      if (*slot && (*slot)->auctioneer == from && (*slot)->auction == a.auction && !(*slot)->started) {
+        if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
+        slot->reset();
+      }
+    if (!cur_ && next_) {
+      cur_ = std::move(next_), next_.reset();
+      beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
+    }
+    std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == a.auction; });
     // Awarded elsewhere: our own fresh auction for the same task has lost.
     for (auto& [aid, mine] : auctions_)
       if (mine.task == t && mine.keep.empty() && !mine.awarding) {
@@ -291,6 +303,15 @@ void Agent::resolve_awards(Outbox& out) {
   if (pending_awards_.empty()) return;
   auto pending = std::move(pending_awards_);
   pending_awards_.clear();
+  // One auction's Award twice in a round (a re-send after a member declined): the later one
+  // stands; answering both would accept it and then decline it as "lost the tie-break".
+  for (std::size_t i = 0; i < pending.size(); ++i)
+    for (std::size_t j = i + 1; j < pending.size(); ++j)
+      if (pending[j].first == pending[i].first && pending[j].second.auction == pending[i].second.auction) {
+        pending[i].first.clear();
+        break;
+      }
+  std::erase_if(pending, [](const auto& p) { return p.first.empty(); });
   auto reply = [&](const std::string& to, const protocol::Award& a, bool ok, const std::string& why) {
     send(to, protocol::Reply{a.task, a.auction, to, ok, why}, out);
   };

@@ -6,7 +6,7 @@ mkdir -p "$work"
 out="$work/bench_five.out" csv="$work/bench_five.csv"
 fail() { echo "FAIL: $*"; cat "$out"; exit 1; }
 "$demir" bench psplib "$data" --jobs 2 --csv "$csv" > "$out" 2> "$work/bench_five.err" || fail "exit status $?"
-grep -Eq '^5 instances from .*, 2 job\(s\), time step 0.1 s, seed 1, traffic lean$' "$out" || fail "header line"
+grep -Eq '^5 instances from .*, 2 job\(s\), time step 1 s, seed 1, traffic lean$' "$out" || fail "header line"
 grep -Eq '^dptss +5/5 +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +j30[0-9_]+ +[0-9.]+ +[0-9.]+$' "$out" || fail "dptss row"
 grep -Eq '^greedy +5/5 +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +j30[0-9_]+ +[0-9.]+ +[0-9.]+$' "$out" || fail "greedy row"
 grep -Eq '^mean makespan dptss / greedy: [0-9.]+$' "$out" || fail "ratio line"

@@ -136,7 +136,7 @@ std::function<int()> setup(CLI::App& app) {
   auto optimum_file = std::make_shared<std::string>();
   auto policies = std::make_shared<std::string>("dptss,greedy");
   auto csv = std::make_shared<std::string>();
-  auto time_step = std::make_shared<double>(0.1);
+  auto time_step = std::make_shared<double>(1.0);
   auto seed = std::make_shared<std::uint64_t>(1);
   auto max_robots = std::make_shared<int>(0);
   auto traffic = std::make_shared<std::string>("lean");
@@ -146,7 +146,7 @@ std::function<int()> setup(CLI::App& app) {
   psplib->add_option("--optimum", *optimum_file, "Optimum table (default: <set>opt.sm in DIR or beside it)");
   psplib->add_option("--policies", *policies, "Comma-separated selection policies (default dptss,greedy)");
   psplib->add_option("--csv", *csv, "Also write one row per run: instance,policy,optimum,makespan,deviation,wall_s");
-  psplib->add_option("--time-step", *time_step, "Simulation step, s (default 0.1)");
+  psplib->add_option("--time-step", *time_step, "Simulation step, s (default 1: one period)");
   psplib->add_option("--seed", *seed, "Seed of every run (default 1)");
   psplib->add_option("--traffic", *traffic, "lean | legacy: the agents' status and announce rules (default lean)");
   psplib->add_option("--max-robots", *max_robots,

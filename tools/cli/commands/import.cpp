@@ -20,7 +20,7 @@ std::function<int()> setup(CLI::App& app) {
   psplib->add_option("FILE", *file, "Instance, e.g. j301_1.sm")->required();
   psplib->add_option("-o,--out", *out, "Output YAML file (default: standard output)");
   psplib->add_option("--seed", opt->seed, "Seed written into the config (default 1)");
-  psplib->add_option("--time-step", opt->time_step, "Simulation step, s (default 0.1; one period = 1 s)");
+  psplib->add_option("--time-step", opt->time_step, "Simulation step, s (default 1: one period)");
   psplib->add_option("--time-limit", opt->time_limit, "Simulated time limit, s (default: 10 x the horizon)");
   psplib->add_option("--selection", opt->selection, "dptss | greedy | random (default dptss)");
   opt->traffic = "lean";

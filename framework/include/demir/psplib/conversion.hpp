@@ -15,7 +15,9 @@ namespace demir::psplib {
 
 struct ConversionOptions {
   std::uint64_t seed{1};
-  double time_step{0.1};    // s; one PSPLIB period is one simulated second
+  // s; one PSPLIB period is one simulated second. A step of one period loses nothing: durations
+  // are whole periods, and a coalition formed at an instant starts at it (Agent::wants_step).
+  double time_step{1.0};
   double time_limit{0.0};   // s; 0 = ten times the instance's horizon
   std::string selection{"dptss"};
   // The agents' traffic rules written into `agent:` (docs/allocation.md): "lean" = delta

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
+#include <unordered_map>
 
 namespace demir {
 
@@ -30,7 +32,15 @@ std::string unit_suffix(const char* unit) { return (unit && *unit) ? std::string
 
 }  // namespace
 
-Params::Params(YAML::Node node, std::string file) : node_(std::move(node)), file_(std::move(file)) {}
+struct Params::Memo {
+  std::mutex lock;
+  std::unordered_map<std::string, std::optional<double>> numbers;  // nullopt: absent or null
+  std::unordered_map<std::string, std::optional<Vec2>> points;
+};
+
+Params::Params(YAML::Node node, std::string file) : node_(std::move(node)), file_(std::move(file)) {
+  if (node_.IsMap()) memo_ = std::make_shared<Memo>();
+}
 
 bool Params::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 bool Params::empty() const { return !node_.IsDefined() || node_.IsNull() || (node_.size() == 0 && !node_.IsScalar()); }
@@ -74,9 +84,27 @@ static double to_number(const YAML::Node& v, const Params& p, const std::string&
 }
 
 double Params::number(const std::string& key, double fallback, const char* unit, bool allow_negative) const {
+  if (memo_) {
+    const std::lock_guard<std::mutex> g(memo_->lock);
+    if (const auto it = memo_->numbers.find(key); it != memo_->numbers.end()) {
+      if (!it->second) return fallback;
+      if (allow_negative || *it->second >= 0) return *it->second;  // else: fail below, with its message
+    }
+  }
   const YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
-  return to_number(v, *this, key, unit, allow_negative);
+  if (!v.IsDefined() || v.IsNull()) {
+    if (memo_) {
+      const std::lock_guard<std::mutex> g(memo_->lock);
+      memo_->numbers.emplace(key, std::nullopt);
+    }
+    return fallback;
+  }
+  const double x = to_number(v, *this, key, unit, true);  // throws for what is not a finite number
+  if (memo_) {
+    const std::lock_guard<std::mutex> g(memo_->lock);
+    memo_->numbers.emplace(key, x);
+  }
+  return allow_negative ? x : to_number(v, *this, key, unit, false);
 }
 
 double Params::required_number(const std::string& key, const char* unit, bool allow_negative) const {
@@ -153,9 +181,18 @@ static Vec2 to_vec2(const YAML::Node& v, const std::string& file, const std::str
 }
 
 std::optional<Vec2> Params::vec2(const std::string& key) const {
+  if (memo_) {
+    const std::lock_guard<std::mutex> g(memo_->lock);
+    if (const auto it = memo_->points.find(key); it != memo_->points.end()) return it->second;
+  }
   const YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
-  return to_vec2(v, file_, "'" + key + "'");
+  std::optional<Vec2> p;
+  if (v.IsDefined() && !v.IsNull()) p = to_vec2(v, file_, "'" + key + "'");  // throws when malformed
+  if (memo_) {
+    const std::lock_guard<std::mutex> g(memo_->lock);
+    memo_->points.emplace(key, p);
+  }
+  return p;
 }
 Vec2 Params::required_vec2(const std::string& key) const {
   auto v = vec2(key);

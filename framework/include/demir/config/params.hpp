@@ -69,6 +69,11 @@ class DEMIR_API Params {
   [[nodiscard]] YAML::Node value(const std::string& key) const;
   YAML::Node node_;
   std::string file_;
+  // Numbers and points already read, by key: a task's relinfo is read by its cost function at
+  // every decision of every robot, and a yaml-cpp lookup plus conversion costs microseconds.
+  // Shared by copies (they share the node, which is never written after loading); locked.
+  struct Memo;
+  std::shared_ptr<Memo> memo_;
 };
 
 }  // namespace demir

@@ -8,7 +8,7 @@ bool Mailbox::before(const Entry& a, const Entry& b) {
   if (a.at != b.at) return a.at < b.at;
   if (a.rank != b.rank) return a.rank < b.rank;
   if (a.rank == kByName)
-    if (const int c = a.message.from.compare(b.message.from); c != 0) return c < 0;
+    if (const int c = a.message->from.compare(b.message->from); c != 0) return c < 0;
   if (a.seq != b.seq) return a.seq < b.seq;
   return a.arrival < b.arrival;
 }
@@ -22,10 +22,15 @@ void Mailbox::post(Box& box, Entry entry) {
 }
 
 void Mailbox::post(const std::string& receiver, double at, std::uint64_t seq, Envelope message) {
-  post(boxes_[receiver], Entry{at, kByName, seq, arrivals_++, std::move(message)});
+  post(boxes_[receiver], Entry{at, kByName, seq, arrivals_++, std::make_shared<const Envelope>(std::move(message))});
 }
 
 void Mailbox::post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank, Envelope message) {
+  post(receiver, at, seq, sender_rank, std::make_shared<const Envelope>(std::move(message)));
+}
+
+void Mailbox::post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank,
+                   std::shared_ptr<const Envelope> message) {
   if (receiver >= indexed_.size()) indexed_.resize(receiver + 1);
   post(indexed_[receiver], Entry{at, sender_rank, seq, arrivals_++, std::move(message)});
 }
@@ -52,7 +57,7 @@ std::vector<Envelope> Mailbox::take(Box& box, double now) {
   std::size_t due = 0;
   while (due < box.entries.size() && box.entries[due].at <= now) ++due;
   out.reserve(due);
-  for (std::size_t i = 0; i < due; ++i) out.push_back(std::move(box.entries[i].message));
+  for (std::size_t i = 0; i < due; ++i) out.push_back(*box.entries[i].message);
   box.entries.erase(box.entries.begin(), box.entries.begin() + static_cast<std::ptrdiff_t>(due));
   box.earliest = box.entries.empty() ? std::numeric_limits<double>::infinity() : box.entries.front().at;
   pending_ -= due;

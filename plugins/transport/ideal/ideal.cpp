@@ -60,9 +60,11 @@ class Ideal final : public demir::Transport {
     }
     model_->transmit(sender, seq, env_->now(), m.payload.size(), receivers_, *env_, outcome_);
     stats_.dropped += outcome_.dropped;
-    // Every copy shares the payload's buffer (demir::Payload): a broadcast copies no bytes.
+    // Every receiver's entry shares one envelope, and so the payload's buffer: a broadcast
+    // copies no bytes until each receiver takes its copy.
+    const auto shared = std::make_shared<const demir::Envelope>(m);
     for (const auto& c : outcome_.deliveries)
-      for (int k = 0; k < c.copies; ++k) mailbox_.post(c.receiver, c.at, seq, rank_[sender], m);
+      for (int k = 0; k < c.copies; ++k) mailbox_.post(c.receiver, c.at, seq, rank_[sender], shared);
   }
 
   std::vector<demir::Envelope> receive(const std::string& robot) override {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -24,6 +25,9 @@ class DEMIR_API Mailbox {
   // order senders as their ids do (rank by sorted id), so the release order is the same. A
   // mailbox is used through one of the two APIs, not both.
   void post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank, Envelope message);
+  // The same for one envelope posted to many receivers (a broadcast): they share it.
+  void post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank,
+            std::shared_ptr<const Envelope> message);
   std::vector<Envelope> take(std::uint32_t receiver, double now);
 
   [[nodiscard]] std::optional<double> next() const;  // earliest pending time
@@ -37,7 +41,7 @@ class DEMIR_API Mailbox {
     std::uint32_t rank;  // sender rank, or kByName: order by the sender's id
     std::uint64_t seq;
     std::uint64_t arrival;  // separates the two copies of a duplicate
-    Envelope message;
+    std::shared_ptr<const Envelope> message;  // shared by a broadcast's receivers
   };
   struct Box {
     std::vector<Entry> entries;  // in release order when `sorted`; then the due ones are a prefix

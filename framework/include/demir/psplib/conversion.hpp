@@ -21,11 +21,10 @@ struct ConversionOptions {
   double time_limit{0.0};   // s; 0 = ten times the instance's horizon
   std::string selection{"dptss"};
   // The agents' traffic rules written into `agent:` (docs/allocation.md): "lean" = delta
-  // statuses; "legacy" = a Status every heartbeat and
-  // simultaneous announces, as before issue 4's scaling work. The library default stays
-  // "legacy" so that runs pinned to earlier dynamics (tests/sim j305_10) keep them; the
-  // `demir import psplib` and `demir bench psplib` commands default to "lean".
-  std::string traffic{"legacy"};
+  // statuses and deferred announces; "legacy" = a Status every heartbeat and simultaneous
+  // announces, as before issue 4's scaling work (for comparisons). The same default as the
+  // `demir import psplib` and `demir bench psplib` commands.
+  std::string traffic{"lean"};
 };
 
 struct Converted {

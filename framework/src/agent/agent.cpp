@@ -152,8 +152,8 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
   rank_announces(inbox);
   for (const auto* mp : inbox) {
     const auto& m = *mp;
-    if (m.sender == id()) continue;
     const int r = beliefs_.robot_index(m.sender);
+    if (r == beliefs_.snapshot().self) continue;
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
     auto& n = beliefs_.news(r);
     n.last_heard = std::max(n.last_heard, now);

@@ -46,9 +46,8 @@ std::vector<Envelope> Mailbox::take(std::uint32_t receiver, double now) {
   return take(indexed_[receiver], now);
 }
 
-std::vector<Envelope> Mailbox::take(Box& box, double now) {
-  std::vector<Envelope> out;
-  if (box.earliest > now) return out;
+std::size_t Mailbox::due(Box& box, double now) {
+  if (box.earliest > now) return 0;
   if (!box.sorted) {
     std::sort(box.entries.begin(), box.entries.end(), before);
     box.sorted = true;
@@ -56,6 +55,27 @@ std::vector<Envelope> Mailbox::take(Box& box, double now) {
   // Sorted by time first, so what is due is a prefix.
   std::size_t due = 0;
   while (due < box.entries.size() && box.entries[due].at <= now) ++due;
+  return due;
+}
+
+std::vector<std::shared_ptr<const Envelope>> Mailbox::take_shared(std::uint32_t receiver, double now) {
+  std::vector<std::shared_ptr<const Envelope>> out;
+  if (receiver >= indexed_.size()) return out;
+  Box& box = indexed_[receiver];
+  const std::size_t due = this->due(box, now);
+  if (due == 0) return out;
+  out.reserve(due);
+  for (std::size_t i = 0; i < due; ++i) out.push_back(std::move(box.entries[i].message));
+  box.entries.erase(box.entries.begin(), box.entries.begin() + static_cast<std::ptrdiff_t>(due));
+  box.earliest = box.entries.empty() ? std::numeric_limits<double>::infinity() : box.entries.front().at;
+  pending_ -= due;
+  return out;
+}
+
+std::vector<Envelope> Mailbox::take(Box& box, double now) {
+  std::vector<Envelope> out;
+  const std::size_t due = this->due(box, now);
+  if (due == 0) return out;
   out.reserve(due);
   for (std::size_t i = 0; i < due; ++i) out.push_back(*box.entries[i].message);
   box.entries.erase(box.entries.begin(), box.entries.begin() + static_cast<std::ptrdiff_t>(due));

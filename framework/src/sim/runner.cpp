@@ -214,11 +214,11 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     for (int round = 0, restep = 0; round < options.max_rounds; ++round) {
       bool delivered = false;
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        auto envelopes = transport->receive(ids[i]);
+        auto envelopes = transport->receive_shared(ids[i]);
         if (is_dead[i] || envelopes.empty()) continue;
         inbox.clear();
         for (const auto& e : envelopes) {
-          if (const auto* m = decoded.decode(e.payload)) inbox.push_back(m);
+          if (const auto* m = decoded.decode(e->payload)) inbox.push_back(m);
           else ++result.refused;
         }
         delivered = true;

@@ -76,6 +76,15 @@ class Ideal final : public demir::Transport {
     return got;
   }
 
+  std::vector<std::shared_ptr<const demir::Envelope>> receive_shared(const std::string& robot) override {
+    if (!open_) return {};
+    const int r = index_.find(robot);
+    if (r < 0) return {};
+    auto got = mailbox_.take_shared(static_cast<std::uint32_t>(r), env_->now());
+    stats_.delivered += got.size();
+    return got;
+  }
+
   [[nodiscard]] std::optional<double> next_delivery() const override { return mailbox_.next(); }
   [[nodiscard]] demir::TransportStats stats() const override { return stats_; }
 

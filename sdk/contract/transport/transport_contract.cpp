@@ -104,6 +104,29 @@ TEST_F(TransportContract, UnicastReachesOnlyItsReceiver) {
   EXPECT_FALSE(transport_->next_delivery().has_value());
 }
 
+// receive_shared() is the runner's path: it must deliver exactly what receive() would, in the
+// same order, and count the same (a transport that overrides it to share envelopes included).
+TEST_F(TransportContract, SharedReceiveDeliversWhatReceiveWould) {
+  MAKE_OR_SKIP("{}");
+  for (int i = 0; i < 5; ++i) {
+    transport_->send({"a", "", "all " + std::to_string(i)});
+    transport_->send({"c", "b", "to b " + std::to_string(i)});
+  }
+  const auto copied = recv("c");  // what c sees: a's five broadcasts
+  const auto shared = transport_->receive_shared("b");
+  ASSERT_EQ(copied.size(), 5u);
+  ASSERT_EQ(shared.size(), 10u);
+  std::vector<std::string> from_a;
+  for (const auto& e : shared) {
+    ASSERT_TRUE(e);
+    if (e->from == "a") from_a.push_back(e->payload.str());
+  }
+  ASSERT_EQ(from_a.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(from_a[i], copied[i].payload.str()) << "in per-sender order";
+  EXPECT_TRUE(transport_->receive_shared("b").empty()) << "taken once";
+  EXPECT_EQ(transport_->stats().delivered, 15u);
+}
+
 TEST_F(TransportContract, BroadcastReachesEveryoneButTheSender) {
   MAKE_OR_SKIP("{}");
   transport_->send({"a", "", std::string("\0\x01\xff", 3)});  // payloads are bytes, not text

@@ -29,6 +29,8 @@ class DEMIR_API Mailbox {
   void post(std::uint32_t receiver, double at, std::uint64_t seq, std::uint32_t sender_rank,
             std::shared_ptr<const Envelope> message);
   std::vector<Envelope> take(std::uint32_t receiver, double now);
+  // take() without copying the envelopes out (Transport::receive_shared).
+  std::vector<std::shared_ptr<const Envelope>> take_shared(std::uint32_t receiver, double now);
 
   [[nodiscard]] std::optional<double> next() const;  // earliest pending time
   [[nodiscard]] std::size_t pending() const { return pending_; }
@@ -51,6 +53,7 @@ class DEMIR_API Mailbox {
   static bool before(const Entry& a, const Entry& b);
   void post(Box& box, Entry entry);
   std::vector<Envelope> take(Box& box, double now);
+  std::size_t due(Box& box, double now);  // sorts the box; how many entries are due
   std::unordered_map<std::string, Box> boxes_;
   std::vector<Box> indexed_;
   std::uint64_t arrivals_{0};

@@ -23,10 +23,15 @@ class IdIndex {
   [[nodiscard]] int find(std::string_view id) const {
     if (slots_.empty()) return -1;
     const std::size_t mask = slots_.size() - 1;
-    for (std::size_t s = hash(id) & mask;; s = (s + 1) & mask) {
-      const int i = slots_[s];
-      if (i < 0) return -1;
-      if (ids_[static_cast<std::size_t>(i)] == id) return i;
+    const std::uint64_t h = hash(id);
+    const std::uint64_t head = head_of(id);
+    for (std::size_t s = h & mask;; s = (s + 1) & mask) {
+      const Slot& slot = slots_[s];
+      if (slot.index < 0) return -1;
+      // Ids are short: length and first eight bytes decide without a memcmp call.
+      if (slot.size == id.size() && slot.head == head &&
+          (id.size() <= 8 || ids_[static_cast<std::size_t>(slot.index)] == id))
+        return slot.index;
     }
   }
   [[nodiscard]] const std::string& id(int index) const { return ids_[static_cast<std::size_t>(index)]; }
@@ -34,6 +39,16 @@ class IdIndex {
   void clear() { ids_.clear(), slots_.clear(); }
 
  private:
+  struct Slot {
+    int index{-1};  // -1 = empty
+    std::uint32_t size{0};
+    std::uint64_t head{0};  // the first eight bytes, zero-padded
+  };
+  static std::uint64_t head_of(std::string_view s) {
+    std::uint64_t h = 0;
+    for (std::size_t i = 0; i < s.size() && i < 8; ++i) h |= std::uint64_t{static_cast<unsigned char>(s[i])} << (8 * i);
+    return h;
+  }
   static std::uint64_t hash(std::string_view s) {
     std::uint64_t h = 14695981039346656037ull;
     for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
@@ -42,17 +57,18 @@ class IdIndex {
   void rehash(std::size_t at_least) {
     std::size_t n = 16;
     while (n < at_least) n *= 2;
-    slots_.assign(n, -1);
+    slots_.assign(n, Slot{});
     for (std::size_t i = 0; i < ids_.size(); ++i) place(static_cast<int>(i));
   }
   void place(int index) {
+    const std::string& id = ids_[static_cast<std::size_t>(index)];
     const std::size_t mask = slots_.size() - 1;
-    std::size_t s = hash(ids_[static_cast<std::size_t>(index)]) & mask;
-    while (slots_[s] >= 0) s = (s + 1) & mask;
-    slots_[s] = index;
+    std::size_t s = hash(id) & mask;
+    while (slots_[s].index >= 0) s = (s + 1) & mask;
+    slots_[s] = Slot{index, static_cast<std::uint32_t>(id.size()), head_of(id)};
   }
   std::vector<std::string> ids_;
-  std::vector<int> slots_;  // power-of-two size, at most half full; -1 = empty
+  std::vector<Slot> slots_;  // power-of-two size, at most half full
 };
 
 }  // namespace demir

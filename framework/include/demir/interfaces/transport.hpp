@@ -8,6 +8,7 @@
 #include <demir/plugin/plugin.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,16 @@ class DEMIR_API Transport : public Plugin {
   virtual void send(const Envelope& message) = 0;
   // Messages for `robot` due by env.now(), in per-sender order.
   virtual std::vector<Envelope> receive(const std::string& robot) = 0;
+  // The same without copies: the envelopes as the transport holds them, a broadcast's receivers
+  // sharing one (the runner's path; on big teams every broadcast reaches hundreds of robots).
+  // The default wraps receive().
+  virtual std::vector<std::shared_ptr<const Envelope>> receive_shared(const std::string& robot) {
+    auto got = receive(robot);
+    std::vector<std::shared_ptr<const Envelope>> out;
+    out.reserve(got.size());
+    for (auto& e : got) out.push_back(std::make_shared<const Envelope>(std::move(e)));
+    return out;
+  }
   // Simulated time of the next message still in flight, nullopt when nothing is.
   [[nodiscard]] virtual std::optional<double> next_delivery() const = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;

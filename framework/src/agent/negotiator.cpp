@@ -40,26 +40,25 @@ void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
 void Agent::withdraw_auction(std::uint64_t aid, const std::string& reason, Outbox& out) {
   const auto it = auctions_.find(aid);
   if (it == auctions_.end()) return;
-  if (it->second.awarding || !it->second.keep.empty()) return cancel_auction(aid, reason, out);
-  const auto a = std::move(it->second);
-  auctions_.erase(it);
-  emit({.type = "auction_cancelled", .task = task(a.task).id, .robots = {id()}, .reason = reason}, out);
-  // Everyone who heard both announces applies the same rule and knows this one lost; its bidders
-  // are told, and a robot that bids later (it missed the winner) is told then (on_bid).
-  for (const auto& [bidder, b] : a.bids) send(bidder, protocol::Cancel{task(a.task).id, aid, reason}, out);
-  withdrawn_.insert(aid);
-  while (withdrawn_.size() > 64) withdrawn_.erase(withdrawn_.begin());
-  retry_after_[a.task] = now_ + setup_.config.heartbeat_period;
-  dirty_ = true;
+  // Awarded or re-recruiting auctions live in others' beliefs: only a broadcast undoes them.
+  cancel_auction(aid, reason, out, !it->second.awarding && it->second.keep.empty());
 }
 
-void Agent::cancel_auction(std::uint64_t aid, const std::string& reason, Outbox& out) {
+void Agent::cancel_auction(std::uint64_t aid, const std::string& reason, Outbox& out, bool bidders_only) {
   const auto it = auctions_.find(aid);
   if (it == auctions_.end()) return;
   const auto a = std::move(it->second);
   auctions_.erase(it);
   emit({.type = "auction_cancelled", .task = task(a.task).id, .robots = {id()}, .reason = reason}, out);
-  send("", protocol::Cancel{task(a.task).id, aid, reason}, out);
+  if (bidders_only) {
+    // Everyone who heard both announces applies the same rule and knows this one lost; its
+    // bidders are told, and a robot that bids later (it missed the winner) is told then (on_bid).
+    for (const auto& [bidder, b] : a.bids) send(bidder, protocol::Cancel{task(a.task).id, aid, reason}, out);
+    withdrawn_.insert(aid);
+    while (withdrawn_.size() > 64) withdrawn_.erase(withdrawn_.begin());
+  } else {
+    send("", protocol::Cancel{task(a.task).id, aid, reason}, out);
+  }
   retry_after_[a.task] = now_ + setup_.config.heartbeat_period;
   // Robots already accepted for this auction drop it on the Cancel; so does self.
   if (cur_ && cur_->auction == aid && cur_->auctioneer == id() && a.keep.empty()) {
@@ -278,15 +277,7 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& 
   if (!contains(a.members, id())) {
     // Replaced (the auctioneer took our reply for a decline, or a retransmission crossed it):
     // the commitment that Award gave is void.
-    for (auto* slot : {&cur_, &next_})
-      if (*slot && (*slot)->auctioneer == from && (*slot)->auction == a.auction && !(*slot)->started) {
-        if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
-        slot->reset();
-      }
-    if (!cur_ && next_) {
-      cur_ = std::move(next_), next_.reset();
-      beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
-    }
+    drop_commitments([&](const Commitment& c) { return c.auctioneer == from && c.auction == a.auction && !c.started; });
     std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == a.auction; });
     // Awarded elsewhere: our own fresh auction for the same task has lost.
     for (auto& [aid, mine] : auctions_)
@@ -445,17 +436,7 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox
   // Nobody could staff it just now: everyone waits a heartbeat before trying it again, or all
   // idle robots would re-announce it at once.
   if (c.reason.starts_with("could not fill")) retry_after_[t] = now_ + setup_.config.heartbeat_period;
-  for (auto* slot : {&cur_, &next_}) {
-    auto& opt = *slot;
-    if (opt && opt->auctioneer == from && opt->auction == c.auction && !opt->started) {
-      if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
-      opt.reset();
-    }
-  }
-  if (!cur_ && next_) {
-    cur_ = std::move(next_), next_.reset();
-    beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
-  }
+  drop_commitments([&](const Commitment& m) { return m.auctioneer == from && m.auction == c.auction && !m.started; });
   const auto& b = beliefs_.task(t);
   const int r = beliefs_.robot_index(from);
   // The coalition in the beliefs came from this auction's Award: the auctioneer's Cancel voids
@@ -543,22 +524,10 @@ void Agent::recruit(const std::string& reason, Outbox& out) {
   open_auction(c.task, c.members, out);
 }
 
-void Agent::finish_current(Outbox& out) {
-  if (!cur_) return;
-  cur_.reset();
-  beliefs_.set_commitment(beliefs_.snapshot().self, -1);
-  if (next_) {
-    cur_ = std::move(next_);
-    next_.reset();
-    beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
-  }
-  dirty_ = true;
-  (void)out;
-}
-
-void Agent::drop_task(int t) {
+template <class Which>
+void Agent::drop_commitments(Which which) {
   for (auto* slot : {&cur_, &next_})
-    if (*slot && (*slot)->task == t) {
+    if (*slot && which(**slot)) {
       if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
       slot->reset();
     }
@@ -567,6 +536,18 @@ void Agent::drop_task(int t) {
     next_.reset();
     beliefs_.set_commitment(beliefs_.snapshot().self, cur_->task);
   }
+}
+
+void Agent::finish_current(Outbox& out) {
+  if (!cur_) return;
+  const Commitment* current = &*cur_;
+  drop_commitments([current](const Commitment& c) { return &c == current; });
+  dirty_ = true;
+  (void)out;
+}
+
+void Agent::drop_task(int t) {
+  drop_commitments([t](const Commitment& c) { return c.task == t; });
   for (auto it = auctions_.begin(); it != auctions_.end();)
     it = it->second.task == t ? auctions_.erase(it) : std::next(it);
   dirty_ = true;

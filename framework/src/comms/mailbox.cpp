@@ -58,10 +58,8 @@ std::size_t Mailbox::due(Box& box, double now) {
   return due;
 }
 
-std::vector<std::shared_ptr<const Envelope>> Mailbox::take_shared(std::uint32_t receiver, double now) {
+std::vector<std::shared_ptr<const Envelope>> Mailbox::take_shared(Box& box, double now) {
   std::vector<std::shared_ptr<const Envelope>> out;
-  if (receiver >= indexed_.size()) return out;
-  Box& box = indexed_[receiver];
   const std::size_t due = this->due(box, now);
   if (due == 0) return out;
   out.reserve(due);
@@ -72,15 +70,14 @@ std::vector<std::shared_ptr<const Envelope>> Mailbox::take_shared(std::uint32_t 
   return out;
 }
 
+std::vector<std::shared_ptr<const Envelope>> Mailbox::take_shared(std::uint32_t receiver, double now) {
+  if (receiver >= indexed_.size()) return {};
+  return take_shared(indexed_[receiver], now);
+}
+
 std::vector<Envelope> Mailbox::take(Box& box, double now) {
   std::vector<Envelope> out;
-  const std::size_t due = this->due(box, now);
-  if (due == 0) return out;
-  out.reserve(due);
-  for (std::size_t i = 0; i < due; ++i) out.push_back(*box.entries[i].message);
-  box.entries.erase(box.entries.begin(), box.entries.begin() + static_cast<std::ptrdiff_t>(due));
-  box.earliest = box.entries.empty() ? std::numeric_limits<double>::infinity() : box.entries.front().at;
-  pending_ -= due;
+  for (const auto& e : take_shared(box, now)) out.push_back(*e);
   return out;
 }
 

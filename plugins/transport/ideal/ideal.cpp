@@ -68,12 +68,9 @@ class Ideal final : public demir::Transport {
   }
 
   std::vector<demir::Envelope> receive(const std::string& robot) override {
-    if (!open_) return {};
-    const int r = index_.find(robot);
-    if (r < 0) return {};
-    auto got = mailbox_.take(static_cast<std::uint32_t>(r), env_->now());
-    stats_.delivered += got.size();
-    return got;
+    std::vector<demir::Envelope> out;
+    for (const auto& e : receive_shared(robot)) out.push_back(*e);
+    return out;
   }
 
   std::vector<std::shared_ptr<const demir::Envelope>> receive_shared(const std::string& robot) override {

@@ -140,7 +140,7 @@ class DEMIR_API Agent {
   void decide(Outbox& out);
   void open_auction(int task, std::vector<std::string> keep, Outbox& out);
   void close_auction(std::uint64_t id, Outbox& out);
-  void cancel_auction(std::uint64_t id, const std::string& reason, Outbox& out);
+  void cancel_auction(std::uint64_t id, const std::string& reason, Outbox& out, bool bidders_only = false);
   // A fresh auction, not yet awarded, that lost a same-task conflict: cancelled like any other,
   // but the Cancel goes only to its bidders (docs/allocation.md, Same-task conflicts).
   void withdraw_auction(std::uint64_t id, const std::string& reason, Outbox& out);
@@ -166,6 +166,10 @@ class DEMIR_API Agent {
   void lost_member(const std::string& robot, Outbox& out);
   void note_commitment();  // a Status is due when the commitment changed (delta statuses)
   void drop_task(int task);  // forget any commitment or own auction for it, silently
+  // Forgets the commitments (current, queued) `which` matches, in the beliefs too, and begins
+  // the queued one when the current one went.
+  template <class Which>
+  void drop_commitments(Which which);
 
   // helpers
   [[nodiscard]] bool suitable(const std::string& robot, int task) const;

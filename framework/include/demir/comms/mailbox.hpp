@@ -53,6 +53,7 @@ class DEMIR_API Mailbox {
   static bool before(const Entry& a, const Entry& b);
   void post(Box& box, Entry entry);
   std::vector<Envelope> take(Box& box, double now);
+  std::vector<std::shared_ptr<const Envelope>> take_shared(Box& box, double now);
   std::size_t due(Box& box, double now);  // sorts the box; how many entries are due
   std::unordered_map<std::string, Box> boxes_;
   std::vector<Box> indexed_;

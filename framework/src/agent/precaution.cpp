@@ -13,10 +13,15 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 }  // namespace
 
 void Agent::note_commitment() {
-  StatusKey k;
-  if (cur_) k = {cur_->task, cur_->started, beliefs_.task(cur_->task).reqno, cur_->members};
-  if (k == status_key_) return;
-  status_key_ = std::move(k);
+  // Called after every message round: compared in place, copied only when it changed.
+  static const std::vector<std::string> nobody;
+  const int t = cur_ ? cur_->task : -1;
+  const bool started = cur_ && cur_->started;
+  const int reqno = cur_ ? beliefs_.task(cur_->task).reqno : 0;
+  const auto& members = cur_ ? cur_->members : nobody;
+  const auto& k = status_key_;
+  if (k.task == t && k.started == started && k.reqno == reqno && k.members == members) return;
+  status_key_ = {t, started, reqno, members};
   status_due_ = true;
 }
 

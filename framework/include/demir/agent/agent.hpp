@@ -209,7 +209,6 @@ class DEMIR_API Agent {
     bool started{false};
     int reqno{0};
     std::vector<std::string> members;
-    bool operator==(const StatusKey&) const = default;
   };
   // Announcement storms (docs/allocation.md, Auctions): a fresh announce deferred to a
   // lower-id free robot, made in the quiet round if nobody announced the task by then.

@@ -11,6 +11,12 @@ demir_warnings(test_zmq_radio)
 add_dependencies(test_zmq_radio zmq_radio)
 gtest_discover_tests(test_zmq_radio TEST_PREFIX transport.)
 
+add_executable(test_ideal_paths ideal_paths_test.cpp)
+target_link_libraries(test_ideal_paths PRIVATE demir::demir GTest::gtest_main)
+demir_warnings(test_ideal_paths)
+add_dependencies(test_ideal_paths ideal)
+gtest_discover_tests(test_ideal_paths TEST_PREFIX transport.)
+
 # The transport contract, once per shipped transport plugin (same naming as tests/contract).
 foreach(id IN ITEMS ideal zmq_radio)
   add_dependencies(demir_transport_contract ${id})

@@ -35,6 +35,7 @@ class Environment final : public TransportEnvironment {
   void refresh(const std::vector<char>& dead) {
     for (std::size_t i = 0; i < positions_.size(); ++i)
       positions_[i] = dead[i] ? std::nullopt : std::optional<Vec2>(world_.robot(index_.id(static_cast<int>(i))).pose.position);
+    ++placement_;
   }
   [[nodiscard]] std::optional<Vec2> position(const std::string& robot) const override {
     const int i = index_.find(robot);
@@ -42,11 +43,13 @@ class Environment final : public TransportEnvironment {
     return positions_[static_cast<std::size_t>(i)];
   }
   [[nodiscard]] double now() const override { return world_.time(); }
+  [[nodiscard]] std::uint64_t placement() const override { return placement_; }
 
  private:
   const WorldModel& world_;
   IdIndex index_;
   std::vector<std::optional<Vec2>> positions_;
+  std::uint64_t placement_{0};
 };
 
 struct RobotStats {

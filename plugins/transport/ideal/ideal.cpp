@@ -1,6 +1,9 @@
 // `ideal`: the in-process transport. Messages go into per-receiver queues in memory; the shared
 // radio model (demir/comms) optionally loses, delays or duplicates them. No range, no bandwidth:
-// it is the reference the radio emulations are compared against.
+// it is the reference the radio emulations are compared against. Without loss, latency or
+// duplication (the default) nothing needs a queue per receiver: one instant log serves them all.
+#include "instant_log.hpp"
+
 #include <demir/comms/mailbox.hpp>
 #include <demir/comms/radio_model.hpp>
 #include <demir/core/id_index.hpp>
@@ -33,6 +36,9 @@ class Ideal final : public demir::Transport {
     for (std::uint32_t k = 0; k < by_id.size(); ++k) rank_[by_id[k]] = k;
     seq_.assign(index_.size(), 0);
     mailbox_.clear();
+    instant_ = radio_.loss == 0.0 && radio_.latency == 0.0 && radio_.duplicate == 0.0;
+    log_.open(rank_);
+    placement_.reset();
     open_ = true;
   }
 
@@ -47,6 +53,7 @@ class Ideal final : public demir::Transport {
     const std::uint64_t seq = seq_[sender]++;
     ++stats_.sent;
     stats_.bytes_sent += m.payload.size();
+    if (instant_) return send_now(sender, m);
 
     receivers_.clear();
     if (m.to.empty()) {
@@ -77,20 +84,59 @@ class Ideal final : public demir::Transport {
     if (!open_) return {};
     const int r = index_.find(robot);
     if (r < 0) return {};
-    auto got = mailbox_.take_shared(static_cast<std::uint32_t>(r), env_->now());
+    auto got = instant_ ? log_.take(static_cast<std::uint32_t>(r))
+                        : mailbox_.take_shared(static_cast<std::uint32_t>(r), env_->now());
     stats_.delivered += got.size();
     return got;
   }
 
-  [[nodiscard]] std::optional<double> next_delivery() const override { return mailbox_.next(); }
+  [[nodiscard]] std::optional<double> next_delivery() const override {
+    return instant_ ? log_.next() : mailbox_.next();
+  }
   [[nodiscard]] demir::TransportStats stats() const override { return stats_; }
 
   void close() override {
-    stats_.dropped += mailbox_.clear();
+    stats_.dropped += mailbox_.clear() + log_.pending();
+    log_.clear();
     open_ = false;
   }
 
  private:
+  // The instant radio: due at once, lost only to or from a robot off the air, as the radio model
+  // would have it with no loss, latency or duplication.
+  void send_now(std::uint32_t sender, const demir::Envelope& m) {
+    air();
+    const auto& off = log_.off_air();
+    const bool broadcast = m.to.empty();
+    if (off[sender]) {
+      stats_.dropped += broadcast ? index_.size() - 1 : 1;
+      return;
+    }
+    std::int64_t to = demir::ideal::InstantLog::kEveryone;
+    if (!broadcast) {
+      const int r = index_.find(m.to);
+      if (r < 0 || off[static_cast<std::size_t>(r)]) {
+        ++stats_.dropped;  // nobody by that name, or off the air
+        return;
+      }
+      to = r;
+    }
+    if (broadcast) stats_.dropped += off_count_;
+    log_.post(env_->now(), sender, to, std::make_shared<const demir::Envelope>(m));
+  }
+  // Who is on the air: read once per placement of the robots (every send, when the environment
+  // cannot tell).
+  void air() {
+    const std::uint64_t now = env_->placement();
+    if (now != 0 && placement_ == now) return;
+    placement_ = now;
+    off_.assign(index_.size(), 0);
+    off_count_ = 0;
+    for (std::uint32_t r = 0; r < index_.size(); ++r)
+      if (!env_->position(index_.id(static_cast<int>(r)))) off_[r] = 1, ++off_count_;
+    log_.set_off_air(off_);
+  }
+
   demir::comms::RadioParams radio_;
   std::optional<demir::comms::RadioModel> model_;
   demir::comms::Mailbox mailbox_;
@@ -101,6 +147,11 @@ class Ideal final : public demir::Transport {
   const demir::TransportEnvironment* env_{nullptr};
   demir::TransportStats stats_;
   bool open_{false};
+  bool instant_{false};
+  demir::ideal::InstantLog log_;
+  std::optional<std::uint64_t> placement_;
+  std::vector<char> off_;
+  std::size_t off_count_{0};
 };
 
 }  // namespace

@@ -37,6 +37,10 @@ class TransportEnvironment {
   virtual ~TransportEnvironment() = default;
   [[nodiscard]] virtual std::optional<Vec2> position(const std::string& robot) const = 0;
   [[nodiscard]] virtual double now() const = 0;  // s, simulated
+  // A number that changes whenever a position may have changed, so a transport may read them
+  // once per value instead of once per receiver of every message; 0 (the default) = unknown,
+  // ask every time.
+  [[nodiscard]] virtual std::uint64_t placement() const { return 0; }
 };
 
 class DEMIR_API Transport : public Plugin {

@@ -47,6 +47,16 @@ Agent::Agent(AgentSetup setup)
     extra.fail("statuses", "expected 'delta' or 'periodic', found '" + statuses + "'");
   periodic_status_ = statuses == "periodic";
   defer_announce_ = extra.boolean("defer_announce", false);
+  for (const auto& t : setup_.mission->tasks()) {
+    const auto tt = setup_.task_types.find(t.type);
+    if (tt == setup_.task_types.end() || !tt->second) {
+      required_.emplace_back();
+      continue;
+    }
+    auto req = tt->second->required_capabilities();
+    std::sort(req.begin(), req.end());
+    required_.emplace_back(std::move(req));
+  }
 }
 
 Agent::~Agent() = default;
@@ -164,7 +174,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
       dirty_ = true;
       status_due_ = true;  // it missed our news while cut off: tell it where we stand
     }
-    handle(m, out);
+    handle(m, r, out);
   }
   resolve_awards(out);
   note_commitment();
@@ -182,7 +192,7 @@ void Agent::quiet(double now, Outbox& out) {
   decide(out);
 }
 
-void Agent::handle(const protocol::Message& m, Outbox& out) {
+void Agent::handle(const protocol::Message& m, int r, Outbox& out) {
   using namespace protocol;
   const auto& from = m.sender;
   std::visit(
@@ -205,7 +215,7 @@ void Agent::handle(const protocol::Message& m, Outbox& out) {
         else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
         else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);
         else if constexpr (std::is_same_v<T, Yield>) on_yield(from, b, out);
-        else if constexpr (std::is_same_v<T, Status>) on_status(from, m.time, b, out);
+        else if constexpr (std::is_same_v<T, Status>) on_status(r, from, m.time, b, out);
       },
       m.body);
 }
@@ -264,12 +274,8 @@ bool Agent::fits(const std::vector<std::string>& caps, const std::vector<std::st
   auto has = [&](const std::vector<std::string>& need) {
     return std::includes(caps.begin(), caps.end(), need.begin(), need.end());
   };
-  if (!has(slot_caps)) return false;
-  const auto tt = setup_.task_types.find(task(t).type);
-  if (tt == setup_.task_types.end() || !tt->second) return false;
-  auto req = tt->second->required_capabilities();
-  std::sort(req.begin(), req.end());
-  return has(req);
+  const auto& req = required_[static_cast<std::size_t>(t)];
+  return req && has(slot_caps) && has(*req);
 }
 
 bool Agent::suitable(const std::string& robot, int t) const {
@@ -281,16 +287,14 @@ bool Agent::suitable(const std::string& robot, int t) const {
   return false;
 }
 
-std::optional<std::vector<std::string>> Agent::fill(int t, const std::vector<std::string>& keep,
-                                                    const std::vector<std::string>& ranked) const {
+std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep, const std::vector<int>& ranked) const {
   auto left = slots(t);
   // Specific slots first, so that a versatile robot does not take a general place a less
   // capable one could have filled (greedy; exact matching is not worth it for a few slots).
   std::stable_sort(left.begin(), left.end(), [](const Slot& a, const Slot& b) {
     return a.capabilities.size() > b.capabilities.size();
   });
-  auto place = [&](const std::string& robot) {
-    const int r = beliefs_.robot_index(robot);
+  auto place = [&](int r) {
     if (r < 0) return false;
     const auto& caps = beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities;
     for (auto& s : left)
@@ -300,14 +304,30 @@ std::optional<std::vector<std::string>> Agent::fill(int t, const std::vector<std
       }
     return false;
   };
-  std::vector<std::string> chosen;
-  for (const auto& k : keep) place(k);  // kept members hold their places (even an extra one)
-  for (const auto& c : ranked) {
+  std::vector<int> chosen;
+  for (const int k : keep) place(k);  // kept members hold their places (even an extra one)
+  for (const int c : ranked) {
     if (std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) break;
     if (place(c)) chosen.push_back(c);
   }
   if (!std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) return std::nullopt;
   return chosen;
+}
+
+std::optional<std::vector<std::string>> Agent::fill(int t, const std::vector<std::string>& keep,
+                                                    const std::vector<std::string>& ranked) const {
+  auto indices = [&](const std::vector<std::string>& ids) {
+    std::vector<int> out;
+    out.reserve(ids.size());
+    for (const auto& id : ids) out.push_back(beliefs_.robot_index(id));
+    return out;
+  };
+  const auto chosen = fill(t, indices(keep), indices(ranked));
+  if (!chosen) return std::nullopt;
+  std::vector<std::string> out;
+  out.reserve(chosen->size());
+  for (const int r : *chosen) out.push_back(beliefs_.robot_id(r));
+  return out;
 }
 
 std::string Agent::leader_of(const std::string& auctioneer, const std::vector<std::string>& members) {
@@ -326,12 +346,12 @@ Agent::Commitment* Agent::commitment(int t) {
 // every robot a round of messages, and on big teams these futile rounds dominate.
 bool Agent::staffable_now(int t) const {
   const auto& robots = beliefs_.snapshot().robots;
-  std::vector<std::string> free;
+  std::vector<int> free;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     if (!robots[r].alive) continue;
     const int c = robots[r].task;
     const bool solo = c >= 0 && beliefs_.task(c).coalition.size() <= 1;
-    if (c < 0 || solo || static_cast<int>(r) == beliefs_.snapshot().self) free.push_back(robots[r].id);
+    if (c < 0 || solo || static_cast<int>(r) == beliefs_.snapshot().self) free.push_back(static_cast<int>(r));
   }
   return fill(t, {}, free).has_value();
 }

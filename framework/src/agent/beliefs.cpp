@@ -106,7 +106,13 @@ bool Beliefs::first_time(int robot, std::uint64_t seq) {
     if (seq - s.top >= kSeenWindow) {
       s.bits.fill(0);
     } else {
-      for (std::uint64_t q = s.top + 1; q < seq; ++q) bit(q) &= ~mask(q);
+      // Clear top+1 .. seq-1 word by word (a sender's unicasts to others leave gaps).
+      for (std::uint64_t q = s.top + 1; q < seq;) {
+        const std::uint64_t in_word = std::min<std::uint64_t>(64 - q % 64, seq - q);
+        const std::uint64_t bits = in_word == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << in_word) - 1) << (q % 64);
+        bit(q) &= ~bits;
+        q += in_word;
+      }
     }
     s.top = seq;
     bit(seq) |= mask(seq);

@@ -143,8 +143,7 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
   }
 }
 
-void Agent::on_status(const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
-  const int r = beliefs_.robot_index(from);
+void Agent::on_status(int r, const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
   auto& n = beliefs_.news(r);
   // The list only grows (docs/protocol.md, Status): apply what follows the part applied before,
   // or all of it when it does not continue that part (reordered, or a restarted sender).

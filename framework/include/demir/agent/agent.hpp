@@ -119,7 +119,7 @@ class DEMIR_API Agent {
   // messages
   void send(const std::string& to, protocol::Body body, Outbox& out);
   void emit(Event e, Outbox& out);
-  void handle(const protocol::Message& m, Outbox& out);
+  void handle(const protocol::Message& m, int sender, Outbox& out);  // sender: its robot index
   void on_announce(const std::string& from, const protocol::Announce& a, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
@@ -133,7 +133,7 @@ class DEMIR_API Agent {
   void on_failed(const std::string& from, const protocol::Failed& f);
   void on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out);
   void on_yield(const std::string& from, const protocol::Yield& y, Outbox& out);
-  void on_status(const std::string& from, double sent, const protocol::Status& s, Outbox& out);
+  void on_status(int r, const std::string& from, double sent, const protocol::Status& s, Outbox& out);
   void resolve_awards(Outbox& out);
 
   // negotiation
@@ -178,6 +178,8 @@ class DEMIR_API Agent {
   [[nodiscard]] std::vector<Slot> slots(int task) const;  // with run-time reqno applied
   [[nodiscard]] std::optional<std::vector<std::string>> fill(int task, const std::vector<std::string>& keep,
                                                              const std::vector<std::string>& ranked) const;
+  // The same by robot index (-1 = not of the team): the check of every robot per decision.
+  [[nodiscard]] std::optional<std::vector<int>> fill(int task, const std::vector<int>& keep, const std::vector<int>& ranked) const;
   [[nodiscard]] bool staffable_now(int task) const;
   [[nodiscard]] double cost_from(int task, const Pose2& from) const;
   [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
@@ -229,6 +231,9 @@ class DEMIR_API Agent {
   // The best announce per task in the inbox being handled (task → auctioneer, auction): a bid in
   // any other announce of that task would be wasted.
   std::map<std::string, std::pair<std::string, std::uint64_t>, std::less<>> round_best_;
+  // By task index: its type's required capabilities, sorted (empty optional: no such type
+  // loaded). fits() asked the plugin and sorted its answer for every robot it checked.
+  std::vector<std::optional<std::vector<std::string>>> required_;
 };
 
 }  // namespace demir::agent

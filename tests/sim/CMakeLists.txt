@@ -12,3 +12,12 @@ demir_warnings(test_sim)
 # The plugins it loads by id must be built first.
 add_dependencies(test_sim test_grow demir_cli kinematic abstract work travel_time ideal zmq_radio gpr)
 gtest_discover_tests(test_sim)
+
+# Linked with mimalloc (tools/cli), the command must really be served by it: linked after libc,
+# it would not be, silently (`demir --version` checks where a malloc'd block lives).
+get_property(cli_allocator GLOBAL PROPERTY demir_cli_allocator)
+if(cli_allocator STREQUAL "mimalloc")
+  add_test(NAME cli.VersionNamesTheAllocatorServingMalloc COMMAND demir_cli --version)
+  set_tests_properties(cli.VersionNamesTheAllocatorServingMalloc PROPERTIES
+    PASS_REGULAR_EXPRESSION "allocator: mimalloc [0-9]+\\.[0-9]+\\.[0-9]+\\)")
+endif()

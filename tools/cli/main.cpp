@@ -1,5 +1,6 @@
 // demir — the command line. Exit status: 0 success, 2 bad input, 1 other failure
 // (and 3 from `demir run` when the mission was not achieved).
+#include "allocator.hpp"
 #include "command.hpp"
 
 #include <demir/core/error.hpp>
@@ -19,7 +20,7 @@ std::vector<Command>& commands() {
 int main(int argc, char** argv) {
   using namespace demir::cli;
   CLI::App app{"demir — distributed multi-robot task allocation for interrelated, resource-constrained tasks"};
-  app.set_version_flag("--version", DEMIR_VERSION_STRING);
+  app.set_version_flag("--version", std::string(DEMIR_VERSION_STRING) + " (allocator: " + allocator() + ")");
   app.require_subcommand(1);
   auto& cmds = commands();
   std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.name < b.name; });

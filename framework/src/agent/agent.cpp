@@ -37,7 +37,7 @@ Agent::Agent(AgentSetup setup)
     : setup_(std::move(setup)),
       costs_(std::make_unique<Costs>(*this)),
       view_(setup_.mission->scenario, setup_.spatial),
-      beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_) {
+      beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_, setup_.team_index) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).

@@ -4,8 +4,24 @@
 
 namespace demir::agent {
 
+namespace {
+// The team's ids by position, or nullptr when `index` is not exactly that.
+std::shared_ptr<const IdIndex> team_index(const Team& team, std::shared_ptr<const IdIndex> index) {
+  if (!index || index->size() != team.robots.size()) return nullptr;
+  for (std::size_t i = 0; i < team.robots.size(); ++i)
+    if (index->id(static_cast<int>(i)) != team.robots[i].id) return nullptr;
+  return index;
+}
+}  // namespace
+
 Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& self,
-                 const selection::CostOracle& costs) {
+                 const selection::CostOracle& costs, std::shared_ptr<const IdIndex> shared)
+    : robot_index_(team_index(team, std::move(shared))) {
+  if (!robot_index_) {
+    auto own = std::make_shared<IdIndex>();
+    for (const auto& r : team.robots) own->add(r.id);  // team ids are unique (validated): index = position
+    robot_index_ = std::move(own);
+  }
   snap_.mission = &mission;
   snap_.costs = &costs;
   snap_.tasks.resize(mission.size());
@@ -15,7 +31,6 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
     selection::RobotBelief b;
     b.id = r.id;
     b.capabilities = r.capabilities;
-    robot_index_.add(r.id);  // team ids are unique (validated), so the index is the position
     snap_.robots.push_back(std::move(b));
     RobotNews n;
     if (r.start) n.position = r.start->position, n.known_position = true;

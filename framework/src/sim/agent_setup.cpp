@@ -15,6 +15,9 @@ AgentPlugins load_task_plugins(const RunConfig& config, PluginLoader& loader) {
                           ? loader.create<CostFunction>(c->second.id, c->second.params)
                           : loader.create<CostFunction>(p.types[t.type]->default_cost_function(), Params());
   }
+  auto index = std::make_shared<IdIndex>();
+  for (const auto& r : config.team.robots) index->add(r.id);
+  p.team_index = std::move(index);
   return p;
 }
 
@@ -32,6 +35,7 @@ agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& 
   s.task_types = plugins.types;
   s.cost_functions = plugins.costs;
   s.tie_break = plugins.tie_break;
+  s.team_index = plugins.team_index;
   s.policy = selection::make_selection_policy(config.selection, config.selection_params);
   s.config = config.agent;
   s.spatial = spatial;

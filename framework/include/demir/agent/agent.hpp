@@ -44,6 +44,10 @@ struct AgentSetup {
   std::unique_ptr<selection::SelectionPolicy> policy;
   AgentConfig config;
   bool spatial{true};  // the world's Features::spatial
+  // The team's ids by position, shared by the agents of one process: every robot looks up the
+  // sender of every message, and one table stays in cache where one per agent did not. Null, or
+  // not the team's: the agent builds its own.
+  std::shared_ptr<const IdIndex> team_index;
 };
 
 struct Outgoing {

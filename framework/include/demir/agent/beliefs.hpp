@@ -9,6 +9,7 @@
 #include <demir/selection/belief_snapshot.hpp>
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -32,14 +33,16 @@ struct RobotNews {
 
 class Beliefs {
  public:
-  Beliefs(const Mission& mission, const Team& team, const std::string& self, const selection::CostOracle& costs);
+  // `team_index`: the team's ids by position, shared with other agents (null: built here).
+  Beliefs(const Mission& mission, const Team& team, const std::string& self, const selection::CostOracle& costs,
+          std::shared_ptr<const IdIndex> team_index = nullptr);
 
   [[nodiscard]] selection::BeliefSnapshot& snapshot() { return snap_; }
   [[nodiscard]] const selection::BeliefSnapshot& snapshot() const { return snap_; }
   [[nodiscard]] const Mission& mission() const { return *snap_.mission; }
 
   [[nodiscard]] int task_index(std::string_view id) const { return snap_.mission->find(id); }
-  [[nodiscard]] int robot_index(std::string_view id) const { return robot_index_.find(id); }
+  [[nodiscard]] int robot_index(std::string_view id) const { return robot_index_->find(id); }
   [[nodiscard]] const std::string& robot_id(int index) const { return snap_.robots[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] const std::string& task_id(int index) const { return mission().tasks()[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] selection::TaskBelief& task(int index) { return snap_.tasks[static_cast<std::size_t>(index)]; }
@@ -85,7 +88,7 @@ class Beliefs {
  private:
   selection::BeliefSnapshot snap_;
   std::vector<RobotNews> news_;
-  IdIndex robot_index_;
+  std::shared_ptr<const IdIndex> robot_index_;
   struct Seen {
     std::uint64_t top{0};  // highest seq seen; bit (s % kSeenWindow) marks s in (top - window, top]
     std::array<std::uint64_t, kSeenWindow / 64> bits{};

@@ -12,12 +12,14 @@
 
 namespace demir::sim {
 
-// The plugins agents share: one instance of each task type and cost function (stateless; each
-// member's TaskExecution holds its own state) and the tie-break rule.
+// What the agents of one process share: one instance of each task type and cost function
+// (stateless; each member's TaskExecution holds its own state), the tie-break rule, and the
+// team's id index (AgentSetup::team_index).
 struct AgentPlugins {
   std::map<std::string, std::shared_ptr<TaskType>> types;          // by task type id
   std::map<std::string, std::shared_ptr<CostFunction>> costs;      // by task type id
   std::shared_ptr<TieBreakRule> tie_break;
+  std::shared_ptr<const IdIndex> team_index;
 };
 
 // Task types and cost functions of the mission's tasks (no tie-break rule yet).

@@ -292,17 +292,20 @@ TEST(Properties, PolicyRepairSeesAChainAchievedAtOnce) {
   EXPECT_EQ(d.active, 1u);
 }
 
-// The `dptss` policy repairs its selector from what changed in the snapshot since its last
-// call (docs/dptss.md, "The agent's call pattern"). Here nobody tells it what changed: each step
-// edits the snapshot in place, sometimes several things at once (as a message round does), and
-// the decision must equal a fresh rebuild's.
-TEST(Properties, PolicyRepairEqualsRebuild) {
+// The policies repair their selector from what changed in the snapshot since their last call
+// (docs/dptss.md, "The agent's call pattern"; the baselines share the repair). Here nobody tells
+// them what changed: each step edits the snapshot in place, sometimes several things at once (as
+// a message round does), and the decision must equal a fresh policy's, which rebuilds. Half the
+// seeds keep a team version (BeliefSnapshot::team_version), bumped when the team changes.
+void repair_equals_rebuild(const std::string& name) {
   for (unsigned seed = 1; seed <= 60; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
+    SCOPED_TRACE(name + ", seed " + std::to_string(seed));
     const auto w = make_world(seed, 10 + static_cast<int>(seed % 50), 3 + static_cast<int>(seed % 4));
     BeliefSnapshot& s = w->s;
+    const bool versioned = seed % 2 == 0;
+    s.team_version = versioned ? 1 : 0;
     std::mt19937 rng(seed * 104729);
-    auto policy = make_selection_policy("dptss", Params());
+    auto policy = make_selection_policy(name, Params());
     const int n = static_cast<int>(s.tasks.size());
     for (int step = 0; step < 40; ++step) {
       const int events = 1 + static_cast<int>(rng() % 3);
@@ -311,7 +314,7 @@ TEST(Properties, PolicyRepairEqualsRebuild) {
         auto& b = s.tasks[static_cast<std::size_t>(t)];
         const int r = static_cast<int>(rng() % s.robots.size());
         auto& rb = s.robots[static_cast<std::size_t>(r)];
-        switch (rng() % 9) {
+        switch (rng() % 10) {
           case 0:
           case 1:  // achieved
             if (b.state() == TaskState::achieved || !preds_achieved(s, t)) break;
@@ -341,6 +344,7 @@ TEST(Properties, PolicyRepairEqualsRebuild) {
             break;
           case 6:
             s.robots.push_back(robot("new" + std::to_string(step), some_caps(rng, 3)));
+            s.team_version += versioned;
             break;
           case 7:  // self moved
             for (auto& c : w->costs.costs)
@@ -349,16 +353,23 @@ TEST(Properties, PolicyRepairEqualsRebuild) {
           case 8:
             s.curcs = static_cast<double>(rng() % 10);
             break;
+          case 9:  // a robot's capabilities change, the team's size does not
+            rb.capabilities = some_caps(rng, 3);
+            s.team_version += versioned;
+            break;
         }
       }
       SCOPED_TRACE("step " + std::to_string(step));
-      DptssSelector fresh;
-      fresh.rebuild(s);
-      EXPECT_EQ(policy->decide(s), fresh.decide(s));
-      if (HasFailure()) return;
+      auto fresh = make_selection_policy(name, Params());
+      EXPECT_EQ(policy->decide(s), fresh->decide(s));
+      if (::testing::Test::HasFailure()) return;
     }
   }
 }
+
+TEST(Properties, PolicyRepairEqualsRebuild) { repair_equals_rebuild("dptss"); }
+TEST(Properties, GreedyRepairEqualsRebuild) { repair_equals_rebuild("greedy"); }
+TEST(Properties, RandomRepairEqualsRebuild) { repair_equals_rebuild("random"); }
 
 }  // namespace
 }  // namespace demir::selection

@@ -36,6 +36,8 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
     if (r.start) n.position = r.start->position, n.known_position = true;
     news_.push_back(n);
   }
+  peers_.resize(snap_.robots.size());
+  snap_.team_version = 1;  // the team is fixed for the agent's life
   snap_.self = robot_index(self);
   if (const auto* spec = team.find(self)) snap_.curcs = spec->capacity;
 }
@@ -111,8 +113,7 @@ void Beliefs::forget_saved(int t, double time) {
 
 bool Beliefs::first_time(int robot, std::uint64_t seq) {
   if (robot < 0 || seq == 0) return false;
-  if (seen_.size() < snap_.robots.size()) seen_.resize(snap_.robots.size());
-  auto& s = seen_[static_cast<std::size_t>(robot)];
+  auto& s = peers_[static_cast<std::size_t>(robot)];
   auto bit = [&s](std::uint64_t q) -> std::uint64_t& { return s.bits[(q % kSeenWindow) / 64]; };
   auto mask = [](std::uint64_t q) { return std::uint64_t{1} << (q % 64); };
   if (seq + kSeenWindow <= s.top) return false;  // older than the window: treated as seen

@@ -1,5 +1,6 @@
 // Baseline: the cheapest active task now; no rough schedule, no critical list, no reservation.
 #include "policies.hpp"
+#include "repairing_selector.hpp"
 
 #include <limits>
 
@@ -11,10 +12,10 @@ class GreedyPolicy final : public SelectionPolicy {
  public:
   explicit GreedyPolicy(const Params& p) { p.allow({}); }
   Decision decide(const BeliefSnapshot& s) override {
-    selector_.rebuild(s);
+    const auto& sel = selector_.sync(s);
     int ts = -1;
     double best = std::numeric_limits<double>::infinity();
-    for (const int t : selector_.active_tasks()) {  // ascending cost, then index
+    for (const int t : sel.active_tasks()) {  // ascending cost, then index
       if (!fits_capacity(s, t)) continue;
       const double c = s.costs->cost(t);
       if (c < best) {
@@ -22,12 +23,12 @@ class GreedyPolicy final : public SelectionPolicy {
         ts = t;
       }
     }
-    return baseline_decision(selector_, s, ts);
+    return baseline_decision(sel, s, ts);
   }
   const char* name() const override { return "greedy"; }
 
  private:
-  DptssSelector selector_;
+  RepairingSelector selector_;  // the same sets as a rebuild per call, repaired
 };
 
 }  // namespace

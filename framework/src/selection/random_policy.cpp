@@ -1,5 +1,6 @@
 // Baseline: a seeded uniform pick among the active tasks that fit.
 #include "policies.hpp"
+#include "repairing_selector.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,9 +27,9 @@ class RandomPolicy final : public SelectionPolicy {
     seed_ = static_cast<std::uint64_t>(p.integer("seed", 1));
   }
   Decision decide(const BeliefSnapshot& s) override {
-    selector_.rebuild(s);
+    const auto& sel = selector_.sync(s);
     std::vector<int> pool;
-    for (const int t : selector_.active_tasks())
+    for (const int t : sel.active_tasks())
       if (fits_capacity(s, t) && std::isfinite(s.costs->cost(t))) pool.push_back(t);
     std::sort(pool.begin(), pool.end());
     int ts = -1;
@@ -43,13 +44,13 @@ class RandomPolicy final : public SelectionPolicy {
         h = splitmix(h ^ v);
       ts = pool[static_cast<std::size_t>(h % pool.size())];
     }
-    return baseline_decision(selector_, s, ts);
+    return baseline_decision(sel, s, ts);
   }
   const char* name() const override { return "random"; }
 
  private:
   std::uint64_t seed_{1};
-  DptssSelector selector_;
+  RepairingSelector selector_;  // the same sets as a rebuild per call, repaired
 };
 
 }  // namespace

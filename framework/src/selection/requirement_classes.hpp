@@ -52,6 +52,7 @@ class RequirementClasses {
   std::vector<Profile> profiles_;
   // The team as last seen, so that a call with the same robots only recounts who is alive.
   std::vector<std::vector<std::string>> robot_caps_;
+  std::uint64_t team_version_{0};  // BeliefSnapshot::team_version robot_caps_ was taken at
   std::vector<int> robot_profile_;
   int self_{-1};
   int self_profile_{-1};

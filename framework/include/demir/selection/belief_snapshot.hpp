@@ -51,6 +51,11 @@ struct BeliefSnapshot {
   double curcs{std::numeric_limits<double>::infinity()};  // self's remaining consumable capacity
   double now{0.0};                  // simulated time of the snapshot, s (given, never read from a clock)
   const CostOracle* costs{nullptr}; // self's costs; required by every policy
+  // Who is on the team and what each robot can do, as a number its owner changes whenever
+  // `robots` gains or loses one or a robot's capabilities change (alive flags and tasks do not
+  // count). A policy that kept state between calls then compares it instead of every robot's
+  // capabilities; 0 = not kept, compared in full.
+  std::uint64_t team_version{0};
 
   [[nodiscard]] int current_task() const { return robots.at(static_cast<std::size_t>(self)).task; }
 

@@ -18,15 +18,18 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace {
 
 namespace fs = std::filesystem;
 
+// One instance, all policies: the conversion (PSPLIB → YAML → a validated run config, as
+// `demir import psplib` writes it) is done once for them; only `selection` differs.
 struct Job {
   fs::path file;
-  std::string policy;
+  std::vector<std::string> policies;
 };
 
 struct Outcome {
@@ -81,35 +84,49 @@ std::vector<fs::path> spread(const std::vector<fs::path>& all, std::size_t k) {
   return out;
 }
 
-Outcome run_one(const Job& job, const demir::psplib::OptimumTable& optimum, demir::PluginLoader& loader,
-                double time_step, std::uint64_t seed, const std::string& traffic) {
-  Outcome o;
-  o.policy = job.policy;
+// Each run's wall time includes an equal share of the instance's conversion.
+std::vector<Outcome> run_instance(const Job& job, const demir::psplib::OptimumTable& optimum,
+                                  demir::PluginLoader& loader, double time_step, std::uint64_t seed,
+                                  const std::string& traffic) {
+  std::vector<Outcome> out(job.policies.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].policy = job.policies[k];
+    out[k].instance = job.file.stem().string();
+  }
   const auto t0 = std::chrono::steady_clock::now();
+  std::optional<demir::RunConfig> cfg;
   try {
     const auto inst = demir::psplib::parse_psplib_file(job.file.string());
-    o.instance = inst.name;
-    o.optimum = optimum.makespan(inst.name).value_or(0);
     demir::psplib::ConversionOptions opt;
-    opt.selection = job.policy;
+    opt.selection = job.policies.front();
     opt.time_step = time_step;
     opt.seed = seed;
     opt.traffic = traffic;
     const std::string name = (job.file.parent_path() / (inst.name + ".yaml")).string();
-    const auto cfg = demir::parse_run_config(
+    cfg = demir::parse_run_config(
         demir::Params(demir::load_yaml_string(demir::psplib::run_config_yaml(inst, opt), name), name));
-    demir::sim::RunOptions ro;
-    ro.deterministic_summary = true;
-    const auto r = demir::sim::run(cfg, ro, loader);
-    o.achieved = r.achieved;
-    o.makespan = r.completion_time;
-    if (!r.achieved) o.error = r.reason;
+    for (auto& o : out) o.instance = inst.name, o.optimum = optimum.makespan(inst.name).value_or(0);
   } catch (const std::exception& e) {
-    if (o.instance.empty()) o.instance = job.file.stem().string();
-    o.error = e.what();
+    for (auto& o : out) o.error = e.what();
   }
-  o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return o;
+  const double share = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                       static_cast<double>(out.size());
+  for (auto& o : out) {
+    const auto t1 = std::chrono::steady_clock::now();
+    if (cfg) try {
+        cfg->selection = o.policy;
+        demir::sim::RunOptions ro;
+        ro.deterministic_summary = true;
+        const auto r = demir::sim::run(*cfg, ro, loader);
+        o.achieved = r.achieved;
+        o.makespan = r.completion_time;
+        if (!r.achieved) o.error = r.reason;
+      } catch (const std::exception& e) {
+        o.error = e.what();
+      }
+    o.wall = share + std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  return out;
 }
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -182,18 +199,19 @@ std::function<int()> setup(CLI::App& app) {
     const auto optimum = demir::psplib::OptimumTable::parse_file(optimum_file->empty() ? find_optimum(*dir).string() : *optimum_file);
 
     std::vector<Job> work;
-    for (const auto& f : files)
-      for (const auto& p : names) work.push_back({f, p});
-    std::vector<Outcome> results(work.size());
+    for (const auto& f : files) work.push_back({f, names});
+    std::vector<Outcome> results(work.size() * names.size());  // instance-major, policies in order
     std::atomic<std::size_t> next{0}, done{0};
     std::mutex print;
     const auto t0 = std::chrono::steady_clock::now();
     auto worker = [&] {
       demir::PluginLoader loader;  // one per thread: runs share nothing
       for (std::size_t i; (i = next++) < work.size();) {
-        results[i] = run_one(work[i], optimum, loader, *time_step, *seed, *traffic);
+        auto got = run_instance(work[i], optimum, loader, *time_step, *seed, *traffic);
+        std::move(got.begin(), got.end(), results.begin() + static_cast<std::ptrdiff_t>(i * names.size()));
         const std::lock_guard<std::mutex> lock(print);
-        std::cerr << "\r" << ++done << "/" << work.size() << " runs" << std::flush;
+        done += names.size();
+        std::cerr << "\r" << done << "/" << results.size() << " runs" << std::flush;
       }
     };
     std::vector<std::thread> threads;

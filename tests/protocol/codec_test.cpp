@@ -18,7 +18,7 @@ Message make(Body body, std::uint64_t seq = 7) {
 }
 
 std::vector<Message> one_of_each() {
-  Status st{1.5, -2.0, 0.3, "t2", true, {}, {"t0"}};
+  Status st{1.5, -2.0, 0.3, "t2", true, {}, {"t3", "t0"}, 4};  // a window: entries 4 and 5
   st.tasks.push_back({"t2", 1, 40.0, std::numeric_limits<double>::infinity(), 2, {"r1", "r3"}});
   return {make(Announce{"t1", 3, 2, 4.25, {"r1"}, 0.5}),
           make(Bid{"t1", 3, "r2", 6.0, true}),

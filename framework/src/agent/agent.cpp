@@ -173,7 +173,8 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
       n.presumed_failed = false;
       beliefs_.snapshot().robots[static_cast<std::size_t>(r)].alive = true;
       dirty_ = true;
-      status_due_ = true;  // it missed our news while cut off: tell it where we stand
+      status_due_ = true;  // it missed our news while cut off: tell it where we stand, all of it
+      achieved_whole_at_ = -std::numeric_limits<double>::infinity();
     }
     handle(m, r, out);
   }

@@ -100,10 +100,12 @@ std::vector<int> Beliefs::mark_failed(int robot) {
   return lost;
 }
 
-void Beliefs::keep_saved(int t, SavedExecution saved) {
+void Beliefs::keep_saved(int t, const std::string& state, const std::string& robot, double time) {
   auto& kept = saved_[static_cast<std::size_t>(t)];
-  if (saved.time < kept.time) return;
-  kept = std::move(saved);
+  if (time < kept.time) return;
+  kept.state = state;
+  kept.robot = robot;
+  kept.time = time;
 }
 
 void Beliefs::forget_saved(int t, double time) {

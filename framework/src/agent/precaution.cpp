@@ -48,11 +48,20 @@ void Agent::heartbeat(Outbox& out) {
       const auto& b = beliefs_.task(cur_->task);
       std::string saved = cur_->exec ? cur_->exec->save() : std::string();
       // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).
-      if (cur_->started) beliefs_.keep_saved(cur_->task, {saved, id(), now_});
+      if (cur_->started) beliefs_.keep_saved(cur_->task, saved, id(), now_);
       s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
                          cur_->cost, b.reqno, cur_->members, std::move(saved)});
     }
-    for (const int t : beliefs_.achieved_in_order()) s.achieved.push_back(task(t).id);
+    // The achieved list: what was learned since the last status, and all of it at least every
+    // failure_timeout, so a robot that missed one learns the rest in that time (they are also
+    // announced one by one, by Achieved). Periodic statuses keep sending all of it.
+    const auto& order = beliefs_.achieved_in_order();
+    const bool whole = periodic_status_ || now_ - achieved_whole_at_ >= setup_.config.failure_timeout - 1e-9;
+    const std::size_t from = whole ? 0 : std::min(achieved_sent_, order.size());
+    for (std::size_t i = from; i < order.size(); ++i) s.achieved.push_back(task(order[i]).id);
+    s.achieved_from = static_cast<std::uint32_t>(from);
+    achieved_sent_ = order.size();
+    if (whole) achieved_whole_at_ = now_;
     send("", std::move(s), out);
   }
   // An auction heard long ago whose end never reached us (lost, or a withdrawn loser that told
@@ -148,15 +157,21 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
 
 void Agent::on_status(int r, const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
   auto& n = beliefs_.news(r);
-  // The list only grows (docs/protocol.md, Status): apply what follows the part applied before,
-  // or all of it when it does not continue that part (reordered, or a restarted sender).
+  // The list is a window, starting at achieved_from, of an order that only grows (docs/protocol.md,
+  // Status): apply what follows the part applied before, or all of the window when it does not
+  // continue that part (a gap: a missed status; reordered; a restarted sender). Marking a task
+  // achieved is final and idempotent, so any entry may be applied any number of times.
   const auto& done = s.achieved;
+  const std::size_t at = s.achieved_from, end = at + done.size();
   std::size_t first = 0;
-  if (n.achieved_applied > 0 && n.achieved_applied <= done.size() && done[n.achieved_applied - 1] == n.achieved_last)
-    first = n.achieved_applied;
+  if (n.achieved_applied > at && n.achieved_applied <= end &&
+      done[n.achieved_applied - 1 - at] == n.achieved_last)
+    first = n.achieved_applied - at;
   for (std::size_t i = first; i < done.size(); ++i)
     if (const int t = beliefs_.task_index(done[i]); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
-  if (done.size() >= n.achieved_applied) n.achieved_applied = done.size(), n.achieved_last = done.empty() ? "" : done.back();
+  // The applied part grows only when the window continues it.
+  if (!done.empty() && at <= n.achieved_applied && end >= n.achieved_applied)
+    n.achieved_applied = end, n.achieved_last = done.back();
   if (sent < n.status_time) return;  // reordered: an older status than one already applied
   n.status_time = sent;
   n.position = {s.x, s.y};
@@ -171,7 +186,7 @@ void Agent::on_status(int r, const std::string& from, double sent, const protoco
     if (ti.id == s.task) info = &ti;
   if (!info) return;
   // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.
-  if (s.executing && contains(info->members, from)) beliefs_.keep_saved(t, {info->saved, from, sent});
+  if (s.executing && contains(info->members, from)) beliefs_.keep_saved(t, info->saved, from, sent);
   if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;
   // Two coalitions holding the same task (a partition let both form): the cheaper goes on
   // (equal: the one with the lower lowest member id), whether they have started or not yet.

@@ -16,8 +16,29 @@ std::vector<std::string> strings(const Repeated& r) {
 }
 template <class Repeated>
 void put(Repeated* r, const std::vector<std::string>& v) {
-  for (const auto& s : v) r->Add(std::string(s));
+  r->Reserve(static_cast<int>(v.size()));
+  for (const auto& s : v) *r->Add() = s;
 }
+
+// Scratch space for the wire message of one encode or decode: protobuf's arena hands out its
+// strings and repeated fields, so a message costs no allocation per field (a Status lists every
+// achieved task and its coalition). Messages past the first block spill to the heap.
+class Scratch {
+ public:
+  Scratch() : arena_(options(block_)) {}
+  wire::WireMessage& message() { return *google::protobuf::Arena::CreateMessage<wire::WireMessage>(&arena_); }
+
+ private:
+  static google::protobuf::ArenaOptions options(char* block) {
+    google::protobuf::ArenaOptions o;
+    o.initial_block = block;
+    o.initial_block_size = kBlock;
+    return o;
+  }
+  static constexpr std::size_t kBlock = 8192;
+  alignas(8) char block_[kBlock];
+  google::protobuf::Arena arena_;
+};
 
 // CRC-32 (IEEE 802.3, the same as boost::crc_32_type, so the wire is unchanged): zlib's is
 // several times faster than a byte-wise table, and every delivered copy is checked.
@@ -81,6 +102,7 @@ void to_wire(const Body& body, wire::WireMessage& w) {
             if (t.saved.size() <= kMaxSavedStateBytes) ti->set_saved(t.saved);  // else: the peer starts afresh
           }
           put(m->mutable_achieved(), b.achieved);
+          m->set_achieved_from(b.achieved_from);
         }
       },
       body);
@@ -150,7 +172,7 @@ std::optional<Body> from_wire(const wire::WireMessage& w, std::string& error) {
     case C::kStatus: {
       const auto& m = w.status();
       if (!finite(m.x()) || !finite(m.y()) || !finite(m.heading())) return bad("status with a non-finite pose");
-      Status s{m.x(), m.y(), m.heading(), m.task(), m.executing(), {}, strings(m.achieved())};
+      Status s{m.x(), m.y(), m.heading(), m.task(), m.executing(), {}, strings(m.achieved()), m.achieved_from()};
       for (const auto& t : m.tasks()) {
         if (t.id().empty() || t.state() < 0 || t.state() > 2) return bad("status with a bad task entry");
         if (!sane(t.eta()) || !sane(t.cost())) return bad("status with a non-numeric eta or cost");
@@ -175,22 +197,25 @@ const char* type_name(const Body& body) {
 }
 
 std::string encode(const Message& message) {
-  wire::WireMessage w;
+  Scratch scratch;
+  wire::WireMessage& w = scratch.message();
   w.set_protocol_version(message.protocol_version);
   w.set_sender(message.sender);
   w.set_seq(message.seq);
   w.set_time(message.time);
   to_wire(message.body, w);
-  std::string out;
-  // Deterministic so that the same run gives the same bytes (byte counts in summary.json).
+  // Sized once, written in place; deterministic so that the same run gives the same bytes
+  // (byte counts in summary.json).
+  const std::size_t size = w.ByteSizeLong();
+  std::string out(size + 4, '\0');
   {
-    google::protobuf::io::StringOutputStream stream(&out);
+    google::protobuf::io::ArrayOutputStream stream(out.data(), static_cast<int>(size));
     google::protobuf::io::CodedOutputStream coded(&stream);
     coded.SetSerializationDeterministic(true);
-    w.SerializeToCodedStream(&coded);
+    w.SerializeWithCachedSizes(&coded);
   }
-  const std::uint32_t crc = crc32(out);
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((crc >> (8 * i)) & 0xffu));
+  const std::uint32_t crc = crc32(std::string_view(out).substr(0, size));
+  for (std::size_t i = 0; i < 4; ++i) out[size + i] = static_cast<char>((crc >> (8 * i)) & 0xffu);
   return out;
 }
 
@@ -214,7 +239,8 @@ Decoded decode(std::string_view bytes) {
     d.error = "truncated or corrupted: checksum mismatch";
     return d;
   }
-  wire::WireMessage w;
+  Scratch scratch;
+  wire::WireMessage& w = scratch.message();
   if (!w.ParseFromArray(body.data(), static_cast<int>(body.size()))) {
     d.error = "not a demir wire message (protobuf parse failed)";
     return d;

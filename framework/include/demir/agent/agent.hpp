@@ -225,6 +225,10 @@ class DEMIR_API Agent {
   StatusKey status_key_;
   bool status_due_{true};  // the first heartbeat says where everyone stands
   double last_broadcast_{0.0};
+  // The achieved list in statuses (heartbeat): how much of the learned order the last status
+  // reached, and when one last carried all of it (-inf: the next one must).
+  std::size_t achieved_sent_{0};
+  double achieved_whole_at_{0.0};
   // task → (auctioneer, auction) of the last Award heard for it: a Cancel of that auction voids
   // the coalition it announced, even when the auctioneer is not a member (issue 4).
   std::map<int, std::pair<std::string, std::uint64_t>> award_of_;

@@ -89,7 +89,9 @@ class Beliefs {
   // coalition reported. keep_saved ignores one older than what is kept (a reordered status);
   // forget_saved drops it when an execution failed at `time`, so nobody resumes a failed
   // execution (and a status sent before the failure, arriving late, does not bring it back).
-  void keep_saved(int task, SavedExecution saved);
+  // Every status of an executing robot reaches every robot: the kept strings are overwritten
+  // in place (their capacity reused), not rebuilt.
+  void keep_saved(int task, const std::string& state, const std::string& robot, double time);
   void forget_saved(int task, double time);
   [[nodiscard]] const SavedExecution& saved(int task) const { return saved_[static_cast<std::size_t>(task)]; }
 

@@ -110,7 +110,11 @@ struct Status {
   std::string task;
   bool executing{false};
   std::vector<TaskInfo> tasks;
+  // Tasks it knows achieved: entries achieved_from.. of the order it learned them (append-only).
+  // A keepalive carries the entries learned since its last status, the whole list at least
+  // every failure_timeout (docs/protocol.md, Status).
   std::vector<std::string> achieved;
+  std::uint32_t achieved_from{0};
   bool operator==(const Status&) const = default;
 };
 

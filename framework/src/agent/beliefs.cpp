@@ -32,11 +32,9 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
     b.id = r.id;
     b.capabilities = r.capabilities;
     snap_.robots.push_back(std::move(b));
-    RobotNews n;
+    auto& n = peers_.emplace_back().news;
     if (r.start) n.position = r.start->position, n.known_position = true;
-    news_.push_back(n);
   }
-  peers_.resize(snap_.robots.size());
   snap_.team_version = 1;  // the team is fixed for the agent's life
   snap_.self = robot_index(self);
   if (const auto* spec = team.find(self)) snap_.curcs = spec->capacity;

@@ -164,14 +164,14 @@ void Agent::on_status(int r, const std::string& from, double sent, const protoco
   const auto& done = s.achieved;
   const std::size_t at = s.achieved_from, end = at + done.size();
   std::size_t first = 0;
-  if (n.achieved_applied > at && n.achieved_applied <= end &&
-      done[n.achieved_applied - 1 - at] == n.achieved_last)
+  if (n.achieved_last >= 0 && n.achieved_applied > at && n.achieved_applied <= end &&
+      beliefs_.task_index(done[n.achieved_applied - 1 - at]) == n.achieved_last)
     first = n.achieved_applied - at;
   for (std::size_t i = first; i < done.size(); ++i)
     if (const int t = beliefs_.task_index(done[i]); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
   // The applied part grows only when the window continues it.
   if (!done.empty() && at <= n.achieved_applied && end >= n.achieved_applied)
-    n.achieved_applied = end, n.achieved_last = done.back();
+    n.achieved_applied = static_cast<std::uint32_t>(end), n.achieved_last = beliefs_.task_index(done.back());
   if (sent < n.status_time) return;  // reordered: an older status than one already applied
   n.status_time = sent;
   n.position = {s.x, s.y};

@@ -23,10 +23,10 @@ struct RobotNews {
   double status_time{-1.0}; // s, time stamp of the newest status applied (older ones are stale)
   bool executing{false};
   // How much of its Status's achieved list (append-only: the order it learned them) was applied,
-  // and the last entry then, so a keepalive costs only its new entries (on big teams every robot
-  // applies every robot's statuses).
-  std::size_t achieved_applied{0};
-  std::string achieved_last;
+  // and the last entry then (a task index), so a keepalive costs only its new entries (on big
+  // teams every robot applies every robot's statuses).
+  std::uint32_t achieved_applied{0};
+  int achieved_last{-1};
 };
 
 // Whether a robot is heard: touched by every message from it (Beliefs::liveness).
@@ -51,8 +51,8 @@ class Beliefs {
   [[nodiscard]] const std::string& task_id(int index) const { return mission().tasks()[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] selection::TaskBelief& task(int index) { return snap_.tasks[static_cast<std::size_t>(index)]; }
   [[nodiscard]] const selection::TaskBelief& task(int index) const { return snap_.tasks[static_cast<std::size_t>(index)]; }
-  [[nodiscard]] RobotNews& news(int robot) { return news_[static_cast<std::size_t>(robot)]; }
-  [[nodiscard]] const RobotNews& news(int robot) const { return news_[static_cast<std::size_t>(robot)]; }
+  [[nodiscard]] RobotNews& news(int robot) { return peers_[static_cast<std::size_t>(robot)].news; }
+  [[nodiscard]] const RobotNews& news(int robot) const { return peers_[static_cast<std::size_t>(robot)].news; }
   [[nodiscard]] std::size_t robot_count() const { return snap_.robots.size(); }
   [[nodiscard]] Liveness& liveness(int robot) { return peers_[static_cast<std::size_t>(robot)].live; }
   [[nodiscard]] const Liveness& liveness(int robot) const { return peers_[static_cast<std::size_t>(robot)].live; }
@@ -97,14 +97,16 @@ class Beliefs {
 
  private:
   selection::BeliefSnapshot snap_;
-  std::vector<RobotNews> news_;
   std::shared_ptr<const IdIndex> robot_index_;
-  // Each robot's part of every message's check, in one cache line: on a team of n every robot
-  // checks n broadcasts a round, and one line per check is the cost.
-  struct alignas(64) Peer {
+  // What this robot keeps of each other one, in one 128-byte block (the pair of cache lines
+  // fetched together): on a team of n every robot checks and applies n broadcasts a round, and
+  // the memory it touches per message is the cost. Liveness and the window first: every message
+  // reads them; the news: every status.
+  struct alignas(128) Peer {
     Liveness live;
     std::uint64_t top{0};  // highest seq seen; bit (s % kSeenWindow) marks s in (top - window, top]
     std::array<std::uint64_t, kSeenWindow / 64> bits{};
+    RobotNews news;
   };
   std::vector<Peer> peers_;  // by robot index
   std::vector<int> achieved_order_;

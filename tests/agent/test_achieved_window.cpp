@@ -83,7 +83,7 @@ TEST(AchievedWindow, ARobotHeardAgainGetsTheWholeList) {
     out = {};
     f.agent->step(t, 1.0, RobotState{}, out);
   }
-  ASSERT_TRUE(f.agent->beliefs().liveness(f.agent->beliefs().robot_index("r2")).presumed_failed);
+  ASSERT_TRUE(f.agent->beliefs().news(f.agent->beliefs().robot_index("r2")).presumed_failed);
   f.deliver({f.msg("r2", Status{})}, 7.5);
   out = {};
   f.agent->step(8.0, 1.0, RobotState{}, out);

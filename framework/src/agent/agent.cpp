@@ -85,7 +85,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
   view_.perceive(state);
   auto& me = beliefs_.news(beliefs_.snapshot().self);
   me.position = state.pose.position, me.known_position = true;
-  beliefs_.liveness(beliefs_.snapshot().self).last_heard = now;
+  me.last_heard = now;
   beliefs_.snapshot().now = now;
 
   check_timeouts(out);
@@ -166,7 +166,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
     const int r = beliefs_.robot_index(m.sender);
     if (r == beliefs_.snapshot().self) continue;
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
-    auto& n = beliefs_.liveness(r);
+    auto& n = beliefs_.news(r);
     n.last_heard = std::max(n.last_heard, now);
     if (n.presumed_failed) {
       // It speaks again: the presumption was wrong (a partition or a long silence).

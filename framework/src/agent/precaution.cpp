@@ -8,10 +8,10 @@ namespace demir::agent {
 
 namespace {
 bool contains(const std::vector<std::string>& v, const std::string& s) {
-  // Ids of one team mostly differ in their last character: compare it before the bytes.
-  return std::any_of(v.begin(), v.end(), [&](const std::string& m) {
-    return m.size() == s.size() && (s.empty() || m.back() == s.back()) && m == s;
-  });
+  // Member lists are sorted (a Commitment's, so a Status's): a binary search finds a member in
+  // log n comparisons; only a miss scans, since a list from elsewhere need not be sorted. Every
+  // robot checks every executing robot's status this way.
+  return std::binary_search(v.begin(), v.end(), s) || std::find(v.begin(), v.end(), s) != v.end();
 }
 }  // namespace
 
@@ -96,7 +96,7 @@ void Agent::check_timeouts(Outbox& out) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int r = static_cast<int>(i);
     if (r == beliefs_.snapshot().self || !robots[i].alive) continue;
-    auto& n = beliefs_.liveness(r);
+    auto& n = beliefs_.news(r);
     if (now_ - n.last_heard <= setup_.config.failure_timeout) {
       silent_since_ = std::min(silent_since_, n.last_heard);
       continue;

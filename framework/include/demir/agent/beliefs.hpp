@@ -19,19 +19,15 @@ namespace demir::agent {
 
 struct RobotNews {
   Vec2 position{Vec2::Zero()};
-  bool known_position{false};
   double status_time{-1.0}; // s, time stamp of the newest status applied (older ones are stale)
-  bool executing{false};
+  double last_heard{0.0};   // s, simulated; 0 until first heard (every robot starts heard at 0)
   // How much of its Status's achieved list (append-only: the order it learned them) was applied,
   // and the last entry then (a task index), so a keepalive costs only its new entries (on big
   // teams every robot applies every robot's statuses).
   std::uint32_t achieved_applied{0};
   int achieved_last{-1};
-};
-
-// Whether a robot is heard: touched by every message from it (Beliefs::liveness).
-struct Liveness {
-  double last_heard{0.0};  // s, simulated; 0 until first heard (every robot starts heard at 0)
+  bool known_position{false};
+  bool executing{false};
   bool presumed_failed{false};
 };
 
@@ -54,8 +50,6 @@ class Beliefs {
   [[nodiscard]] RobotNews& news(int robot) { return peers_[static_cast<std::size_t>(robot)].news; }
   [[nodiscard]] const RobotNews& news(int robot) const { return peers_[static_cast<std::size_t>(robot)].news; }
   [[nodiscard]] std::size_t robot_count() const { return snap_.robots.size(); }
-  [[nodiscard]] Liveness& liveness(int robot) { return peers_[static_cast<std::size_t>(robot)].live; }
-  [[nodiscard]] const Liveness& liveness(int robot) const { return peers_[static_cast<std::size_t>(robot)].live; }
 
   [[nodiscard]] bool achieved(int task) const { return this->task(task).state() == TaskState::achieved; }
   [[nodiscard]] bool predecessors_achieved(int task) const;
@@ -79,10 +73,10 @@ class Beliefs {
   // heard from that robot; older ones count as duplicates. The window keeps memory bounded: a
   // robot never sees the unicasts a sender addresses to others, so its record of one sender
   // always has gaps. A fixed bit ring: O(1) and no allocation per message (on big teams every
-  // robot checks every broadcast). 256: transports keep one sender's order to one receiver, so
-  // only duplicates and the gaps of its unicasts to others fall inside; the ring and the
-  // liveness fit one cache line per robot.
-  static constexpr std::size_t kSeenWindow = 256;
+  // robot checks every broadcast). 64, as IPsec's anti-replay window: transports keep one
+  // sender's order to one receiver, so only duplicates and the gaps of its unicasts to others
+  // fall inside, and the window fits beside the news in one cache line per robot.
+  static constexpr std::size_t kSeenWindow = 64;
   bool first_time(int robot, std::uint64_t seq);
 
   // Resuming (docs/allocation.md): the newest execution state a member of the task's executing
@@ -98,16 +92,14 @@ class Beliefs {
  private:
   selection::BeliefSnapshot snap_;
   std::shared_ptr<const IdIndex> robot_index_;
-  // What this robot keeps of each other one, in one 128-byte block (the pair of cache lines
-  // fetched together): on a team of n every robot checks and applies n broadcasts a round, and
-  // the memory it touches per message is the cost. Liveness and the window first: every message
-  // reads them; the news: every status.
-  struct alignas(128) Peer {
-    Liveness live;
+  // What this robot keeps of each other one, in one cache line: on a team of n every robot
+  // checks and applies n broadcasts a round, and the memory it touches per message is the cost.
+  struct alignas(64) Peer {
+    RobotNews news;
     std::uint64_t top{0};  // highest seq seen; bit (s % kSeenWindow) marks s in (top - window, top]
     std::array<std::uint64_t, kSeenWindow / 64> bits{};
-    RobotNews news;
   };
+  static_assert(sizeof(Peer) == 64, "a robot's record is one cache line");
   std::vector<Peer> peers_;  // by robot index
   std::vector<int> achieved_order_;
   std::vector<SavedExecution> saved_;  // by task index

@@ -95,6 +95,32 @@ TEST(IdealPaths, InstantLogDeliversWhatTheMailboxDoes) {
   EXPECT_GT(mailbox.stats.dropped, 0u);
 }
 
+// Forty senders in one instant: a take of more than a few entries sorts them by rank in another
+// way (a counting sort) than a take of a few (an insertion sort).
+std::vector<std::string> round_of(const std::string& params, int robots) {
+  std::vector<std::string> team;
+  for (int i = robots; i >= 1; --i) team.push_back("r" + std::to_string(i));  // r40 .. r1: rank order differs
+  demir::PluginLoader loader;
+  auto t = loader.create<demir::Transport>("ideal", demir::Params(YAML::Load(params), "<test>"));
+  Env env;
+  t->open(team, team, env, 5);
+  std::vector<std::string> lines;
+  for (int k = 0; k < 2; ++k)
+    for (const auto& r : team) t->send({r, "", r + "/" + std::to_string(k)});
+  for (const auto& r : {"r1", "r17", "r40"})
+    for (const auto& e : t->receive_shared(r)) lines.push_back(std::string(r) + " <- " + e->payload.str());
+  t->close();
+  return lines;
+}
+
+TEST(IdealPaths, ManySendersInOneInstantKeepTheMailboxOrder) {
+  const auto log = round_of("{}", 40), mailbox = round_of("{loss: 1.0e-300}", 40);
+  ASSERT_EQ(log.size(), 3u * 39 * 2);
+  EXPECT_EQ(log, mailbox);
+  EXPECT_EQ(log.front(), "r1 <- r10/0");  // "r10" < "r11" < ... < "r2": by id, then by the sender's order
+  EXPECT_EQ(log[1], "r1 <- r10/1");
+}
+
 TEST(IdealPaths, UnreadMessagesAreDroppedAtClose) {
   // "never read" reaches the three robots still on the air but r3; r2 left: two copies.
   for (const char* params : {"{}", "{loss: 1.0e-300}"}) {

@@ -99,10 +99,15 @@ class InstantLog {
     if (e.to == kEveryone ? e.sender == robot : e.to != robot) return false;
     return !off_air_[e.epoch][robot];
   }
-  // A stable counting sort of picked_[from, to) by sender rank, appended to `out`.
+  // A stable sort of picked_[from, to) by sender rank, appended to `out`: an insertion sort for
+  // a few entries, else a counting sort (its O(n) pass over the ranks would cost a quiet round
+  // n^2 on a team of n).
   void by_rank(std::size_t from, std::size_t to, std::vector<std::shared_ptr<const Envelope>>& out) {
-    if (to - from == 1) {
-      out.push_back(log_[picked_[from]].message);
+    if (to - from <= 16) {
+      const auto rank = [&](std::size_t i) { return rank_[log_[picked_[i]].sender]; };
+      for (std::size_t i = from + 1; i < to; ++i)
+        for (std::size_t j = i; j > from && rank(j - 1) > rank(j); --j) std::swap(picked_[j - 1], picked_[j]);
+      for (std::size_t i = from; i < to; ++i) out.push_back(log_[picked_[i]].message);
       return;
     }
     std::fill(bucket_.begin(), bucket_.end(), 0);

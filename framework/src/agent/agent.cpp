@@ -57,6 +57,20 @@ Agent::Agent(AgentSetup setup)
     std::sort(req.begin(), req.end());
     required_.emplace_back(std::move(req));
   }
+  // Capability masks, when the mission names at most 64 capabilities (slots and task types).
+  auto name = [&](const std::string& c) {
+    if (caps_.bit.size() < 64) caps_.bit.try_emplace(c, static_cast<int>(caps_.bit.size()));
+    else if (!caps_.bit.count(c)) caps_.overflow = true;
+  };
+  for (const auto& t : setup_.mission->tasks())
+    for (const auto& s : t.slots)
+      for (const auto& c : s.capabilities) name(c);
+  for (const auto& req : required_)
+    if (req)
+      for (const auto& c : *req) name(c);
+  caps_.masks = !caps_.overflow;
+  for (const auto& r : beliefs_.snapshot().robots) caps_.robot.push_back(mask_of(r.capabilities));
+  for (const auto& req : required_) caps_.required.push_back(req ? mask_of(*req) : 0);
 }
 
 Agent::~Agent() = default;
@@ -280,6 +294,19 @@ bool Agent::fits(const std::vector<std::string>& caps, const std::vector<std::st
   return req && has(slot_caps) && has(*req);
 }
 
+bool Agent::fits(int r, const std::vector<std::string>& slot_caps, std::uint64_t slot_mask, int t) const {
+  if (!caps_.masks) return fits(beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities, slot_caps, t);
+  const std::uint64_t have = caps_.robot[static_cast<std::size_t>(r)], need = slot_mask | caps_.required[static_cast<std::size_t>(t)];
+  return required_[static_cast<std::size_t>(t)] && (have & need) == need;
+}
+
+std::uint64_t Agent::mask_of(const std::vector<std::string>& caps) const {
+  std::uint64_t m = 0;
+  for (const auto& c : caps)
+    if (const auto it = caps_.bit.find(c); it != caps_.bit.end()) m |= std::uint64_t{1} << it->second;
+  return m;
+}
+
 bool Agent::suitable(const std::string& robot, int t) const {
   const int r = beliefs_.robot_index(robot);
   if (r < 0) return false;
@@ -290,29 +317,40 @@ bool Agent::suitable(const std::string& robot, int t) const {
 }
 
 std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep, const std::vector<int>& ranked) const {
-  auto left = slots(t);
+  // The slots as slots(t) gives them, without copying them; robots are checked by capability
+  // mask (staffable_now checks the whole team per decision).
+  struct Place {
+    const std::vector<std::string>* caps;
+    int count;
+    std::uint64_t mask;
+  };
+  std::vector<Place> left;
+  for (const auto& s : task(t).slots) left.push_back({&s.capabilities, s.count, mask_of(s.capabilities)});
+  const int extra = beliefs_.task(t).reqno - task(t).reqno();
+  if (extra > 0 && !left.empty())
+    std::min_element(left.begin(), left.end(), [](const Place& a, const Place& b) {
+      return a.caps->size() < b.caps->size();
+    })->count += extra;
   // Specific slots first, so that a versatile robot does not take a general place a less
   // capable one could have filled (greedy; exact matching is not worth it for a few slots).
-  std::stable_sort(left.begin(), left.end(), [](const Slot& a, const Slot& b) {
-    return a.capabilities.size() > b.capabilities.size();
-  });
+  std::stable_sort(left.begin(), left.end(), [](const Place& a, const Place& b) { return a.caps->size() > b.caps->size(); });
   auto place = [&](int r) {
     if (r < 0) return false;
-    const auto& caps = beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities;
     for (auto& s : left)
-      if (s.count > 0 && fits(caps, s.capabilities, t)) {
+      if (s.count > 0 && fits(r, *s.caps, s.mask, t)) {
         --s.count;
         return true;
       }
     return false;
   };
   std::vector<int> chosen;
+  auto full = [&] { return std::all_of(left.begin(), left.end(), [](const Place& s) { return s.count <= 0; }); };
   for (const int k : keep) place(k);  // kept members hold their places (even an extra one)
   for (const int c : ranked) {
-    if (std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) break;
+    if (full()) break;
     if (place(c)) chosen.push_back(c);
   }
-  if (!std::all_of(left.begin(), left.end(), [](const Slot& s) { return s.count <= 0; })) return std::nullopt;
+  if (!full()) return std::nullopt;
   return chosen;
 }
 

@@ -179,6 +179,9 @@ class DEMIR_API Agent {
   [[nodiscard]] bool suitable(const std::string& robot, int task) const;
   [[nodiscard]] bool fits(const std::vector<std::string>& caps, const std::vector<std::string>& slot_caps,
                           int task) const;
+  // The same for robot index r, by capability mask (slot_mask = mask_of(slot_caps)).
+  [[nodiscard]] bool fits(int r, const std::vector<std::string>& slot_caps, std::uint64_t slot_mask, int task) const;
+  [[nodiscard]] std::uint64_t mask_of(const std::vector<std::string>& caps) const;  // the bits of those named
   [[nodiscard]] std::vector<Slot> slots(int task) const;  // with run-time reqno applied
   [[nodiscard]] std::optional<std::vector<std::string>> fill(int task, const std::vector<std::string>& keep,
                                                              const std::vector<std::string>& ranked) const;
@@ -242,6 +245,13 @@ class DEMIR_API Agent {
   // By task index: its type's required capabilities, sorted (empty optional: no such type
   // loaded). fits() asked the plugin and sorted its answer for every robot it checked.
   std::vector<std::optional<std::vector<std::string>>> required_;
+  // The mission's capabilities as bits (at most 64, else `masks` is off and fits() compares
+  // names): each robot's (by index) and each task's required ones.
+  struct CapabilityMasks {
+    std::map<std::string, int> bit;
+    bool overflow{false}, masks{false};
+    std::vector<std::uint64_t> robot, required;
+  } caps_;
 };
 
 }  // namespace demir::agent

@@ -404,9 +404,9 @@ bool Agent::staffable_now(int t) const {
 // robot it believes alive, idle and suitable for the task; it bids in that auction when the
 // announce arrives, and announces itself in the quiet round (or its next tick) only if nobody
 // announced the task by then. Who announces does not choose the coalition (the bids do), and
-// the same-task conflict rule still settles the auctions that do start together. Experimental,
-// off unless `agent.defer_announce: true`: on PSPLIB j3021_1 (seed 1) task j20 is then never
-// announced (a liveness bug not yet found), and on cost ties it changes which robot auctions.
+// the same-task conflict rule still settles the auctions that do start together. Off unless
+// `agent.defer_announce: true` (PSPLIB's lean traffic turns it on; all 480 j30 instances are
+// achieved with it), because on cost ties it changes which robot auctions.
 bool Agent::defers_announce(int t) const {
   if (!defer_announce_) return false;
   const auto& robots = beliefs_.snapshot().robots;

@@ -17,27 +17,34 @@ int demir_run(const std::string& args) {
 }
 
 const std::string kWarmup = DEMIR_SOURCE_DIR "/configs/warmup.yaml";
-const std::filesystem::path kOut = std::filesystem::path(DEMIR_SIM_WORK_DIR) / "cli";
+// One folder per test: CTest runs these tests in parallel, and one test's run overwrote the
+// summary another was reading.
+std::filesystem::path out_dir() {
+  return std::filesystem::path(DEMIR_SIM_WORK_DIR) / "cli" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 TEST(CliRun, AchievedMissionExitsZeroAndWritesTheOutputs) {
-  std::filesystem::remove_all(kOut);
-  EXPECT_EQ(demir_run(kWarmup + " --seed 3 --out " + kOut.string()), 0);
+  const auto out = out_dir();
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(demir_run(kWarmup + " --seed 3 --out " + out.string()), 0);
   for (const char* f : {"events.jsonl", "summary.json", "trajectories.csv"})
-    EXPECT_GT(std::filesystem::file_size(kOut / f), 0u) << f;
-  std::ifstream summary(kOut / "summary.json");
+    EXPECT_GT(std::filesystem::file_size(out / f), 0u) << f;
+  std::ifstream summary(out / "summary.json");
   const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"seed\": 3"), std::string::npos) << "--seed did not override the config's seed";
 }
 
 TEST(CliRun, UnachievableMissionExitsThree) {
-  EXPECT_EQ(demir_run(kWarmup + " --out " + kOut.string() + " --fail r2@1 --fail r4@1"), 3);
+  const auto out = out_dir();
+  EXPECT_EQ(demir_run(kWarmup + " --out " + out.string() + " --fail r2@1 --fail r4@1"), 3);
 }
 
 TEST(CliRun, BadInputExitsTwo) {
-  EXPECT_EQ(demir_run("/nonexistent/config.yaml --out " + kOut.string()), 2);
-  EXPECT_EQ(demir_run(kWarmup + " --out " + kOut.string() + " --fail r2"), 2);
-  EXPECT_EQ(demir_run(kWarmup + " --out " + kOut.string() + " --fail nobody@3"), 2);
-  EXPECT_EQ(demir_run(kWarmup + " --out " + kOut.string() + " --fail r2@-1"), 2);
+  const auto out = out_dir();
+  EXPECT_EQ(demir_run("/nonexistent/config.yaml --out " + out.string()), 2);
+  EXPECT_EQ(demir_run(kWarmup + " --out " + out.string() + " --fail r2"), 2);
+  EXPECT_EQ(demir_run(kWarmup + " --out " + out.string() + " --fail nobody@3"), 2);
+  EXPECT_EQ(demir_run(kWarmup + " --out " + out.string() + " --fail r2@-1"), 2);
 }
 
 }  // namespace

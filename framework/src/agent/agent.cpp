@@ -60,7 +60,7 @@ Agent::Agent(AgentSetup setup)
   // Capability masks, when the mission names at most 64 capabilities (slots and task types).
   auto name = [&](const std::string& c) {
     if (caps_.bit.size() < 64) caps_.bit.try_emplace(c, static_cast<int>(caps_.bit.size()));
-    else if (!caps_.bit.count(c)) caps_.overflow = true;
+    else if (!caps_.bit.count(c)) caps_.masks = false;
   };
   for (const auto& t : setup_.mission->tasks())
     for (const auto& s : t.slots)
@@ -68,7 +68,6 @@ Agent::Agent(AgentSetup setup)
   for (const auto& req : required_)
     if (req)
       for (const auto& c : *req) name(c);
-  caps_.masks = !caps_.overflow;
   for (const auto& r : beliefs_.snapshot().robots) caps_.robot.push_back(mask_of(r.capabilities));
   for (const auto& req : required_) caps_.required.push_back(req ? mask_of(*req) : 0);
 }
@@ -317,20 +316,16 @@ bool Agent::suitable(const std::string& robot, int t) const {
 }
 
 std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep, const std::vector<int>& ranked) const {
-  // The slots as slots(t) gives them, without copying them; robots are checked by capability
-  // mask (staffable_now checks the whole team per decision).
+  // The slots with the run-time reqno (slots()); robots are checked by capability mask
+  // (staffable_now checks the whole team per decision).
   struct Place {
     const std::vector<std::string>* caps;
     int count;
     std::uint64_t mask;
   };
+  const auto slots = this->slots(t);
   std::vector<Place> left;
-  for (const auto& s : task(t).slots) left.push_back({&s.capabilities, s.count, mask_of(s.capabilities)});
-  const int extra = beliefs_.task(t).reqno - task(t).reqno();
-  if (extra > 0 && !left.empty())
-    std::min_element(left.begin(), left.end(), [](const Place& a, const Place& b) {
-      return a.caps->size() < b.caps->size();
-    })->count += extra;
+  for (const auto& s : slots) left.push_back({&s.capabilities, s.count, mask_of(s.capabilities)});
   // Specific slots first, so that a versatile robot does not take a general place a less
   // capable one could have filled (greedy; exact matching is not worth it for a few slots).
   std::stable_sort(left.begin(), left.end(), [](const Place& a, const Place& b) { return a.caps->size() > b.caps->size(); });

@@ -113,7 +113,9 @@ class Ideal final : public demir::Transport {
       return;
     }
     std::int64_t to = demir::ideal::InstantLog::kEveryone;
-    if (!broadcast) {
+    if (broadcast) {
+      stats_.dropped += off_count_;
+    } else {
       const int r = index_.find(m.to);
       if (r < 0 || off[static_cast<std::size_t>(r)]) {
         ++stats_.dropped;  // nobody by that name, or off the air
@@ -121,7 +123,6 @@ class Ideal final : public demir::Transport {
       }
       to = r;
     }
-    if (broadcast) stats_.dropped += off_count_;
     log_.post(env_->now(), sender, to, std::make_shared<const demir::Envelope>(m));
   }
   // Who is on the air: read once per placement of the robots (every send, when the environment
@@ -130,11 +131,11 @@ class Ideal final : public demir::Transport {
     const std::uint64_t now = env_->placement();
     if (now != 0 && placement_ == now) return;
     placement_ = now;
-    off_.assign(index_.size(), 0);
+    std::vector<char> off(index_.size(), 0);
     off_count_ = 0;
     for (std::uint32_t r = 0; r < index_.size(); ++r)
-      if (!env_->position(index_.id(static_cast<int>(r)))) off_[r] = 1, ++off_count_;
-    log_.set_off_air(off_);
+      if (!env_->position(index_.id(static_cast<int>(r)))) off[r] = 1, ++off_count_;
+    log_.set_off_air(off);
   }
 
   demir::comms::RadioParams radio_;
@@ -150,7 +151,6 @@ class Ideal final : public demir::Transport {
   bool instant_{false};
   demir::ideal::InstantLog log_;
   std::optional<std::uint64_t> placement_;
-  std::vector<char> off_;
   std::size_t off_count_{0};
 };
 

@@ -27,10 +27,6 @@ namespace fs = std::filesystem;
 
 // One instance, all policies: the conversion (PSPLIB → YAML → a validated run config, as
 // `demir import psplib` writes it) is done once for them; only `selection` differs.
-struct Job {
-  fs::path file;
-  std::vector<std::string> policies;
-};
 
 struct Outcome {
   std::string instance;
@@ -85,24 +81,25 @@ std::vector<fs::path> spread(const std::vector<fs::path>& all, std::size_t k) {
 }
 
 // Each run's wall time includes an equal share of the instance's conversion.
-std::vector<Outcome> run_instance(const Job& job, const demir::psplib::OptimumTable& optimum,
+std::vector<Outcome> run_instance(const fs::path& file, const std::vector<std::string>& policies,
+                                  const demir::psplib::OptimumTable& optimum,
                                   demir::PluginLoader& loader, double time_step, std::uint64_t seed,
                                   const std::string& traffic) {
-  std::vector<Outcome> out(job.policies.size());
+  std::vector<Outcome> out(policies.size());
   for (std::size_t k = 0; k < out.size(); ++k) {
-    out[k].policy = job.policies[k];
-    out[k].instance = job.file.stem().string();
+    out[k].policy = policies[k];
+    out[k].instance = file.stem().string();
   }
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<demir::RunConfig> cfg;
   try {
-    const auto inst = demir::psplib::parse_psplib_file(job.file.string());
+    const auto inst = demir::psplib::parse_psplib_file(file.string());
     demir::psplib::ConversionOptions opt;
-    opt.selection = job.policies.front();
+    opt.selection = policies.front();
     opt.time_step = time_step;
     opt.seed = seed;
     opt.traffic = traffic;
-    const std::string name = (job.file.parent_path() / (inst.name + ".yaml")).string();
+    const std::string name = (file.parent_path() / (inst.name + ".yaml")).string();
     cfg = demir::parse_run_config(
         demir::Params(demir::load_yaml_string(demir::psplib::run_config_yaml(inst, opt), name), name));
     for (auto& o : out) o.instance = inst.name, o.optimum = optimum.makespan(inst.name).value_or(0);
@@ -198,8 +195,7 @@ std::function<int()> setup(CLI::App& app) {
     const auto files = spread(eligible, *limit);
     const auto optimum = demir::psplib::OptimumTable::parse_file(optimum_file->empty() ? find_optimum(*dir).string() : *optimum_file);
 
-    std::vector<Job> work;
-    for (const auto& f : files) work.push_back({f, names});
+    const auto& work = files;
     std::vector<Outcome> results(work.size() * names.size());  // instance-major, policies in order
     std::atomic<std::size_t> next{0}, done{0};
     std::mutex print;
@@ -207,7 +203,7 @@ std::function<int()> setup(CLI::App& app) {
     auto worker = [&] {
       demir::PluginLoader loader;  // one per thread: runs share nothing
       for (std::size_t i; (i = next++) < work.size();) {
-        auto got = run_instance(work[i], optimum, loader, *time_step, *seed, *traffic);
+        auto got = run_instance(work[i], names, optimum, loader, *time_step, *seed, *traffic);
         std::move(got.begin(), got.end(), results.begin() + static_cast<std::ptrdiff_t>(i * names.size()));
         const std::lock_guard<std::mutex> lock(print);
         done += names.size();

@@ -249,7 +249,7 @@ class DEMIR_API Agent {
   // names): each robot's (by index) and each task's required ones.
   struct CapabilityMasks {
     std::map<std::string, int> bit;
-    bool overflow{false}, masks{false};
+    bool masks{true};
     std::vector<std::uint64_t> robot, required;
   } caps_;
 };

@@ -166,7 +166,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
 void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Outbox& out) {
   Inbox shared;
   shared.reserve(inbox.size());
-  for (const auto& m : inbox) shared.push_back(&m);
+  for (const auto& m : inbox) shared.push_back({&m});
   receive(now, shared, out);
 }
 
@@ -174,9 +174,14 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
   now_ = now;
   view_.set_now(now);
   rank_announces(inbox);
-  for (const auto* mp : inbox) {
-    const auto& m = *mp;
-    const int r = beliefs_.robot_index(m.sender);
+  for (const auto& d : inbox) {
+    const auto& m = *d.message;
+    const MessageIds* ids = d.ids;
+    if (!ids || !ids->of(beliefs_.robot_ids(), beliefs_.mission())) {
+      resolve(m, beliefs_.robot_ids(), beliefs_.mission(), own_ids_);
+      ids = &own_ids_;
+    }
+    const int r = ids->sender;
     if (r == beliefs_.snapshot().self) continue;
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
     auto& n = beliefs_.news(r);
@@ -189,7 +194,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
       status_due_ = true;  // it missed our news while cut off: tell it where we stand, all of it
       achieved_whole_at_ = -std::numeric_limits<double>::infinity();
     }
-    handle(m, r, out);
+    handle(m, *ids, out);
   }
   resolve_awards(out);
   note_commitment();
@@ -207,7 +212,7 @@ void Agent::quiet(double now, Outbox& out) {
   decide(out);
 }
 
-void Agent::handle(const protocol::Message& m, int r, Outbox& out) {
+void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& out) {
   using namespace protocol;
   const auto& from = m.sender;
   std::visit(
@@ -230,7 +235,7 @@ void Agent::handle(const protocol::Message& m, int r, Outbox& out) {
         else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
         else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);
         else if constexpr (std::is_same_v<T, Yield>) on_yield(from, b, out);
-        else if constexpr (std::is_same_v<T, Status>) on_status(r, from, m.time, b, out);
+        else if constexpr (std::is_same_v<T, Status>) on_status(from, m.time, b, ids, out);
       },
       m.body);
 }

@@ -58,15 +58,22 @@ bool Beliefs::mark_achieved(int t) {
 }
 
 void Beliefs::mark_in_execution(int t, const std::vector<std::string>& members, double cost, double eta) {
+  std::vector<int> robots;
+  robots.reserve(members.size());
+  for (const auto& m : members)
+    if (const int r = robot_index(m); r >= 0) robots.push_back(r);
+  mark_in_execution(t, robots, cost, eta);
+}
+
+void Beliefs::mark_in_execution(int t, const std::vector<int>& members, double cost, double eta) {
   auto& b = task(t);
   if (b.state() == TaskState::achieved) return;
   b.precinfo.state = TaskState::in_execution;
   b.precinfo.execution_cost = cost;
   b.precinfo.estimated_achievement_time = eta;
   b.coalition.clear();
-  for (const auto& m : members) {
-    const int r = robot_index(m);
-    if (r < 0 || !alive(r)) continue;
+  for (const int r : members) {
+    if (!alive(r)) continue;
     b.coalition.push_back(r);
     snap_.robots[static_cast<std::size_t>(r)].task = t;
   }

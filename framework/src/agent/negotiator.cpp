@@ -160,7 +160,8 @@ void Agent::rank_announces(const Inbox& inbox) {
   round_best_.clear();
   std::map<std::string_view, const protocol::Message*, std::less<>> best;
   std::size_t announces = 0;
-  for (const auto* m : inbox) {
+  for (const auto& d : inbox) {
+    const auto* m = d.message;
     const auto* a = std::get_if<protocol::Announce>(&m->body);
     if (!a || m->sender == id()) continue;
     ++announces;

@@ -155,42 +155,41 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
   }
 }
 
-void Agent::on_status(int r, const std::string& from, double sent, const protocol::Status& s, Outbox& out) {
-  auto& n = beliefs_.news(r);
+void Agent::on_status(const std::string& from, double sent, const protocol::Status& s, const MessageIds& ids,
+                      Outbox& out) {
+  auto& n = beliefs_.news(ids.sender);
   // The list is a window, starting at achieved_from, of an order that only grows (docs/protocol.md,
   // Status): apply what follows the part applied before, or all of the window when it does not
   // continue that part (a gap: a missed status; reordered; a restarted sender). Marking a task
   // achieved is final and idempotent, so any entry may be applied any number of times.
-  const auto& done = s.achieved;
+  const auto& done = ids.achieved;  // task indices of s.achieved
   const std::size_t at = s.achieved_from, end = at + done.size();
   std::size_t first = 0;
   if (n.achieved_last >= 0 && n.achieved_applied > at && n.achieved_applied <= end &&
-      beliefs_.task_index(done[n.achieved_applied - 1 - at]) == n.achieved_last)
+      done[n.achieved_applied - 1 - at] == n.achieved_last)
     first = n.achieved_applied - at;
   for (std::size_t i = first; i < done.size(); ++i)
-    if (const int t = beliefs_.task_index(done[i]); t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
+    if (const int t = done[i]; t >= 0 && beliefs_.mark_achieved(t)) drop_task(t), dirty_ = true;
   // The applied part grows only when the window continues it.
   if (!done.empty() && at <= n.achieved_applied && end >= n.achieved_applied)
-    n.achieved_applied = static_cast<std::uint32_t>(end), n.achieved_last = beliefs_.task_index(done.back());
+    n.achieved_applied = static_cast<std::uint32_t>(end), n.achieved_last = done.back();
   if (sent < n.status_time) return;  // reordered: an older status than one already applied
   n.status_time = sent;
   n.position = {s.x, s.y};
   n.known_position = true;
   n.executing = s.executing;
-  const int t = s.task.empty() ? -1 : beliefs_.task_index(s.task);
-  auto& rb = beliefs_.snapshot().robots[static_cast<std::size_t>(r)];
+  const int t = ids.task;
+  auto& rb = beliefs_.snapshot().robots[static_cast<std::size_t>(ids.sender)];
   if (rb.task != t) rb.task = t, dirty_ = true;
-  if (t < 0 || beliefs_.achieved(t)) return;
-  const protocol::TaskInfo* info = nullptr;
-  for (const auto& ti : s.tasks)
-    if (ti.id == s.task) info = &ti;
-  if (!info) return;
+  if (t < 0 || beliefs_.achieved(t) || ids.info < 0) return;
+  const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];
+  const auto member = [&](int r) { return std::binary_search(ids.members.begin(), ids.members.end(), r); };
   // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.
-  if (s.executing && contains(info->members, from)) beliefs_.keep_saved(t, info->saved, from, sent);
+  if (s.executing && member(ids.sender)) beliefs_.keep_saved(t, info->saved, from, sent);
   if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;
   // Two coalitions holding the same task (a partition let both form): the cheaper goes on
   // (equal: the one with the lower lowest member id), whether they have started or not yet.
-  if (cur_ && cur_->task == t && !contains(cur_->members, from) && !contains(info->members, id()) &&
+  if (cur_ && cur_->task == t && !contains(cur_->members, from) && !member(beliefs_.snapshot().self) &&
       !info->members.empty() && cur_->leader == id()) {
     const auto theirs = *std::min_element(info->members.begin(), info->members.end());
     const auto mine = *std::min_element(cur_->members.begin(), cur_->members.end());
@@ -212,7 +211,7 @@ void Agent::on_status(int r, const std::string& from, double sent, const protoco
       break;
     }
   if (beliefs_.task(t).state() == TaskState::open && !commitment(t)) {
-    beliefs_.mark_in_execution(t, info->members, info->cost, info->eta);
+    beliefs_.mark_in_execution(t, ids.members, info->cost, info->eta);
     dirty_ = true;
   }
 }

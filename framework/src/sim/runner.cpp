@@ -188,7 +188,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   auto failures = options.failures;
   std::stable_sort(failures.begin(), failures.end(), [](const Failure& a, const Failure& b) { return a.at < b.at; });
   long step_index = 0;
-  DecodeCache decoded;
+  DecodeCache decoded(plugins.team_index.get(), mission);
   agent::Inbox inbox;
   const long traj_every = options.trajectory_period > 0 ? std::max(1L, std::lround(options.trajectory_period / dt)) : 1;
 
@@ -221,7 +221,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
         if (is_dead[i] || envelopes.empty()) continue;
         inbox.clear();
         for (const auto& e : envelopes) {
-          if (const auto* m = decoded.decode(e->payload)) inbox.push_back(m);
+          if (const auto d = decoded.decode(e->payload); d.message) inbox.push_back(d);
           else ++result.refused;
         }
         delivered = true;

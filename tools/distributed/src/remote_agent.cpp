@@ -72,7 +72,7 @@ RobotCommand RemoteAgent::step(double now, double dt, const RobotState& state, a
 void RemoteAgent::receive(double now, const agent::Inbox& inbox, agent::Outbox& out) {
   control::Request r;
   r.mutable_receive()->set_now(now);
-  for (const auto* m : inbox) r.mutable_receive()->add_inbox(protocol::encode(*m));
+  for (const auto& d : inbox) r.mutable_receive()->add_inbox(protocol::encode(*d.message));
   call(now, std::move(r), out);
 }
 

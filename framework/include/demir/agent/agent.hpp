@@ -18,6 +18,7 @@
 #include <demir/agent/beliefs.hpp>
 #include <demir/agent/event.hpp>
 #include <demir/agent/executor.hpp>
+#include <demir/agent/message_ids.hpp>
 #include <demir/config/run_config.hpp>
 #include <demir/interfaces/cost_function.hpp>
 #include <demir/interfaces/task_type.hpp>
@@ -56,8 +57,8 @@ struct Outgoing {
 };
 
 // One round's messages. They are shared, not owned: the runner decodes a broadcast once for
-// all its receivers (and keeps it alive for the round).
-using Inbox = std::vector<const protocol::Message*>;
+// all its receivers (and keeps it alive for the round), and resolves its ids once for them.
+using Inbox = std::vector<Delivery>;
 
 struct Outbox {
   std::vector<Outgoing> messages;
@@ -123,7 +124,7 @@ class DEMIR_API Agent {
   // messages
   void send(const std::string& to, protocol::Body body, Outbox& out);
   void emit(Event e, Outbox& out);
-  void handle(const protocol::Message& m, int sender, Outbox& out);  // sender: its robot index
+  void handle(const protocol::Message& m, const MessageIds& ids, Outbox& out);
   void on_announce(const std::string& from, const protocol::Announce& a, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
@@ -137,7 +138,7 @@ class DEMIR_API Agent {
   void on_failed(const std::string& from, const protocol::Failed& f);
   void on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out);
   void on_yield(const std::string& from, const protocol::Yield& y, Outbox& out);
-  void on_status(int r, const std::string& from, double sent, const protocol::Status& s, Outbox& out);
+  void on_status(const std::string& from, double sent, const protocol::Status& s, const MessageIds& ids, Outbox& out);
   void resolve_awards(Outbox& out);
 
   // negotiation
@@ -239,6 +240,7 @@ class DEMIR_API Agent {
   // Own auctions withdrawn after a same-task conflict: a late bid in one gets a Cancel back
   // (its bidder did not hear the winner's announce). Ids only grow: a bounded window.
   std::set<std::uint64_t> withdrawn_;
+  MessageIds own_ids_;  // a delivery's ids when it brings none of this team and mission
   // The best announce per task in the inbox being handled (task → auctioneer, auction): a bid in
   // any other announce of that task would be wasted.
   std::map<std::string, std::pair<std::string, std::uint64_t>, std::less<>> round_best_;

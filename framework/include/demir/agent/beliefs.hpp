@@ -43,6 +43,7 @@ class Beliefs {
 
   [[nodiscard]] int task_index(std::string_view id) const { return snap_.mission->find(id); }
   [[nodiscard]] int robot_index(std::string_view id) const { return robot_index_->find(id); }
+  [[nodiscard]] const IdIndex& robot_ids() const { return *robot_index_; }
   [[nodiscard]] const std::string& robot_id(int index) const { return snap_.robots[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] const std::string& task_id(int index) const { return mission().tasks()[static_cast<std::size_t>(index)].id; }
   [[nodiscard]] selection::TaskBelief& task(int index) { return snap_.tasks[static_cast<std::size_t>(index)]; }
@@ -61,6 +62,7 @@ class Beliefs {
   [[nodiscard]] const std::vector<int>& achieved_in_order() const { return achieved_order_; }
   // The task is executed (or being gathered for) by `members` (robot ids); ignored once achieved.
   void mark_in_execution(int task, const std::vector<std::string>& members, double cost, double eta);
+  void mark_in_execution(int task, const std::vector<int>& members, double cost, double eta);  // robot indices
   // Nobody executes it any more; ignored once achieved.
   void mark_open(int task);
   void set_commitment(int robot, int task) { snap_.robots[static_cast<std::size_t>(robot)].task = task; }

@@ -102,34 +102,60 @@ Converted convert(const Instance& inst) {
   return out;
 }
 
+RunConfig run_config(const Instance& inst, const ConversionOptions& options) {
+  // The traffic rules as the agents read them from `agent:` (AgentConfig::extra).
+  YAML::Node agent;
+  if (options.traffic == "legacy") agent["statuses"] = "periodic", agent["defer_announce"] = false;
+  else if (options.traffic == "lean") agent["statuses"] = "delta", agent["defer_announce"] = true;
+  else throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
+  Converted c = convert(inst);
+  RunConfig config;
+  config.source_file = inst.file;
+  config.name = inst.name;
+  config.mission = std::move(c.mission);
+  config.team = std::move(c.team);
+  config.world.id = "abstract";
+  config.transport.id = "ideal";
+  config.tie_break.id = "gpr";
+  config.selection = options.selection;
+  config.agent.extra = Params(agent, inst.file);
+  config.seed = options.seed;
+  config.time_step = options.time_step;
+  config.time_limit = options.time_limit > 0 ? options.time_limit : 10.0 * std::max(inst.horizon, 1);
+  if (!(config.time_step > 0) || config.time_step > config.time_limit)
+    throw InputError("time step " + number(config.time_step) + " s: expected more than 0 and at most the time limit (" +
+                     number(config.time_limit) + " s)");
+  validate_staffing(config.mission, config.team);  // as reading the config back checks it
+  return config;
+}
+
 std::string run_config_yaml(const Instance& inst, const ConversionOptions& options) {
-  const Converted c = convert(inst);
+  const RunConfig c = run_config(inst, options);
   int robots = 0;
   std::ostringstream caps;
   for (std::size_t r = 0; r < inst.capacities.size(); ++r) {
     robots += inst.capacities[r];
     caps << (r ? " " : "") << inst.capacities[r];
   }
-  const double limit = options.time_limit > 0 ? options.time_limit : 10.0 * std::max(inst.horizon, 1);
+  const Params& agent = c.agent.extra;
   std::ostringstream y;
   y << "# demir run config converted from PSPLIB " << inst.name << " (see docs/psplib.md).\n"
     << "# " << c.mission.size() << " jobs; capacities " << caps.str() << " -> " << robots
     << " robots; horizon " << inst.horizon << ". One period is one simulated second.\n"
-    << "name: " << inst.name << "\n"
-    << "seed: " << options.seed << "\n"
-    << "time_step: " << number(options.time_step) << "\n"
-    << "time_limit: " << number(limit) << "\n"
-    << "selection: " << options.selection << "\n"
-    << "world: {id: abstract}\n"
-    << "transport: {id: ideal}\n"
-    << "tie_break: {id: gpr}\n";
-  if (options.traffic == "legacy") y << "agent: {statuses: periodic, defer_announce: false}\n";
-  else if (options.traffic == "lean") y << "agent: {statuses: delta, defer_announce: true}\n";
-  else throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
+    << "name: " << c.name << "\n"
+    << "seed: " << c.seed << "\n"
+    << "time_step: " << number(c.time_step) << "\n"
+    << "time_limit: " << number(c.time_limit) << "\n"
+    << "selection: " << c.selection << "\n"
+    << "world: {id: " << c.world.id << "}\n"
+    << "transport: {id: " << c.transport.id << "}\n"
+    << "tie_break: {id: " << c.tie_break.id << "}\n"
+    << "agent: {statuses: " << agent.string("statuses", "") << ", defer_announce: "
+    << (agent.boolean("defer_announce", false) ? "true" : "false") << "}\n";
   y << "team:\n";
   for (const auto& r : c.team.robots) y << "  - {id: " << r.id << ", capabilities: [" << r.capabilities[0] << "]}\n";
   y << "mission:\n"
-    << "  mission: {name: " << inst.name << ", description: \"" << c.mission.description << "\"}\n"
+    << "  mission: {name: " << c.mission.name << ", description: \"" << c.mission.description << "\"}\n"
     << "  tasks:\n";
   for (const auto& t : c.mission.tasks()) {
     y << "    - {id: " << t.id << ", type: work, slots: [";

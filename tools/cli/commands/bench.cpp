@@ -99,9 +99,7 @@ std::vector<Outcome> run_instance(const fs::path& file, const std::vector<std::s
     opt.time_step = time_step;
     opt.seed = seed;
     opt.traffic = traffic;
-    const std::string name = (file.parent_path() / (inst.name + ".yaml")).string();
-    cfg = demir::parse_run_config(
-        demir::Params(demir::load_yaml_string(demir::psplib::run_config_yaml(inst, opt), name), name));
+    cfg = demir::psplib::run_config(inst, opt);
     for (auto& o : out) o.instance = inst.name, o.optimum = optimum.makespan(inst.name).value_or(0);
   } catch (const std::exception& e) {
     for (auto& o : out) o.error = e.what();

@@ -4,6 +4,7 @@
 // `work` (relinfo `duration`), with one slot of r_jk robots with capability R<k> for each
 // resource it requests, and deps from the successor lists. The dummy source and sink are
 // dropped and their arcs rewired. The world is `abstract`: only time and resources matter.
+#include <demir/config/run_config.hpp>
 #include <demir/mission/mission.hpp>
 #include <demir/mission/team.hpp>
 #include <demir/psplib/instance.hpp>
@@ -33,7 +34,11 @@ struct Converted {
 };
 
 DEMIR_API Converted convert(const Instance& instance);
-// A complete run config (docs/config.md) with the mission inline, as `demir import psplib` writes it.
+// The run config of an instance, built directly (`demir bench psplib` runs hundreds: reading
+// each back from YAML text was a twentieth of the benchmark). The same run as its YAML text
+// gives (tests/psplib, RunConfigEqualsItsYaml).
+DEMIR_API RunConfig run_config(const Instance& instance, const ConversionOptions& options = {});
+// That config as YAML (docs/config.md), the mission inline, as `demir import psplib` writes it.
 DEMIR_API std::string run_config_yaml(const Instance& instance, const ConversionOptions& options = {});
 
 }  // namespace demir::psplib

@@ -32,13 +32,17 @@ TEST(MessageIds, AStatusIsResolvedToIndices) {
   EXPECT_EQ(ids.members, (std::vector<int>{0, 1, 3}));  // sorted; "zz" is not of the team
   EXPECT_EQ(ids.achieved, (std::vector<int>{b.task_index("a"), -1, b.task_index("c")}));
 
-  // Reused: a non-status from a stranger leaves nothing of the status behind.
-  agent::resolve(f.msg("stranger", Achieved{"a", {"r1"}}), b.robot_ids(), b.mission(), ids);
+  // Reused: another body's task and members, nothing of the status left behind.
+  agent::resolve(f.msg("stranger", Award{"c", 1, {"r3", "r1"}, 7.0, 2}), b.robot_ids(), b.mission(), ids);
   EXPECT_EQ(ids.sender, -1);
-  EXPECT_EQ(ids.task, -1);
+  EXPECT_EQ(ids.task, b.task_index("c"));
+  EXPECT_EQ(ids.members, (std::vector<int>{0, 2}));
   EXPECT_EQ(ids.info, -1);
-  EXPECT_TRUE(ids.members.empty());
   EXPECT_TRUE(ids.achieved.empty());
+  agent::resolve(f.msg("r1", Ready{"elsewhere", "r1"}), b.robot_ids(), b.mission(), ids);
+  EXPECT_EQ(ids.sender, 0);
+  EXPECT_EQ(ids.task, -1);
+  EXPECT_TRUE(ids.members.empty());
 }
 
 // What an agent believes, as text, to compare agents fed differently.
@@ -67,8 +71,13 @@ TEST(MessageIds, AnAgentActsTheSameWithIdsWithoutAndWithAnotherTeamsIds) {
   Status window;
   window.achieved = {"d"};
   window.achieved_from = 3;
-  const std::vector<Message> script = {plain.msg("r2", executing_b()), plain.msg("r1", Status{}),
-                                       plain.msg("r4", window), plain.msg("r1", Achieved{"c", {"r1"}})};
+  const std::vector<Message> script = {plain.msg("r1", Announce{"d", 1, 1, 4.0, {}, 0.0}),
+                                       plain.msg("r2", executing_b()),
+                                       plain.msg("r1", Status{}),
+                                       plain.msg("r1", Award{"d", 1, {"r1", "r4"}, 4.0, 2}),
+                                       plain.msg("r1", Start{"d", {"r4", "r1"}}),
+                                       plain.msg("r4", window),
+                                       plain.msg("r1", Achieved{"c", {"r1"}})};
   for (std::size_t i = 0; i < script.size(); ++i) {
     const double now = 1.0 + static_cast<double>(i);
     const auto a = plain.deliver({script[i]}, now);
@@ -86,6 +95,11 @@ TEST(MessageIds, AnAgentActsTheSameWithIdsWithoutAndWithAnotherTeamsIds) {
     }
     EXPECT_EQ(beliefs_of(*plain.agent), beliefs_of(*given.agent)) << "after message " << i;
     EXPECT_EQ(beliefs_of(*plain.agent), beliefs_of(*foreign.agent)) << "after message " << i;
+    if (i == 4) {
+      const auto& d = plain.agent->beliefs().task(plain.agent->beliefs().task_index("d"));
+      EXPECT_EQ(d.state(), TaskState::in_execution);
+      EXPECT_EQ(d.coalition, (std::vector<int>{0, 3}));
+    }
   }
   // The script did change what it believes: b in execution by r1, r2, r4 (not the stranger),
   // a and c achieved; d's entry does not continue r4's applied part, and is applied anyway.
@@ -93,6 +107,7 @@ TEST(MessageIds, AnAgentActsTheSameWithIdsWithoutAndWithAnotherTeamsIds) {
   EXPECT_TRUE(bl.achieved(bl.task_index("a")));
   EXPECT_TRUE(bl.achieved(bl.task_index("c")));
   EXPECT_TRUE(bl.achieved(bl.task_index("d")));
+  EXPECT_FALSE(plain.agent->busy());
   EXPECT_EQ(bl.task(bl.task_index("b")).coalition, (std::vector<int>{0, 1, 3}));
   EXPECT_EQ(bl.saved(bl.task_index("b")).state, "state");
 }

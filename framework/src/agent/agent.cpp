@@ -218,19 +218,19 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
   std::visit(
       [&](const auto& b) {
         using T = std::decay_t<decltype(b)>;
-        if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, out);
+        if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, ids, out);
         else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b, out);
-        else if constexpr (std::is_same_v<T, Award>) on_award(from, b, out);
+        else if constexpr (std::is_same_v<T, Award>) on_award(from, b, ids, out);
         else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
         else if constexpr (std::is_same_v<T, Cancel>) on_cancel(from, b, out);
         else if constexpr (std::is_same_v<T, Ready>) on_ready(from, b, out);
-        else if constexpr (std::is_same_v<T, Start>) on_start(from, b);
+        else if constexpr (std::is_same_v<T, Start>) on_start(from, b, ids);
         else if constexpr (std::is_same_v<T, Stop>) on_stop(from, b);
         else if constexpr (std::is_same_v<T, Achieved>) {
           // A member's share ends with its coalition's task: its reqcs is spent.
-          if (cur_ && cur_->exec && cur_->started && task(cur_->task).id == b.task)
+          if (cur_ && cur_->exec && cur_->started && cur_->task == ids.task)
             beliefs_.snapshot().curcs = cur_->exec->complete_share();
-          on_achieved(b);
+          on_achieved(ids);
         }
         else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
         else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);

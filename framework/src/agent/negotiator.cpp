@@ -125,8 +125,8 @@ void Agent::formed(std::uint64_t aid, Outbox& out) {
   maybe_start(out);
 }
 
-void Agent::on_announce(const std::string& from, const protocol::Announce& a, Outbox& out) {
-  const int t = beliefs_.task_index(a.task);
+void Agent::on_announce(const std::string& from, const protocol::Announce& a, const MessageIds& ids, Outbox& out) {
+  const int t = ids.task;
   if (t < 0 || beliefs_.achieved(t)) return;
   auto& h = heard_[{from, a.auction}];
   h.announce = a;
@@ -265,12 +265,12 @@ void Agent::forget_outranked(const std::string& auctioneer, std::uint64_t auctio
   });
 }
 
-void Agent::on_award(const std::string& from, const protocol::Award& a, Outbox& out) {
+void Agent::on_award(const std::string& from, const protocol::Award& a, const MessageIds& ids, Outbox& out) {
   forget_outranked(from, a.auction);
   heard_.erase({from, a.auction});  // the auction is closed
-  const int t = beliefs_.task_index(a.task);
+  const int t = ids.task;
   if (t < 0 || beliefs_.achieved(t)) return;
-  beliefs_.mark_in_execution(t, a.members, a.cost, now_ + a.cost);
+  beliefs_.mark_in_execution(t, ids.members, a.cost, now_ + a.cost);
   // Self's commitment is its own to know: an award it will decline must not overwrite it.
   beliefs_.set_commitment(beliefs_.snapshot().self, cur_ ? cur_->task : -1);
   award_of_[t] = {from, a.auction};
@@ -500,10 +500,10 @@ void Agent::on_ready(const std::string& from, const protocol::Ready& r, Outbox& 
   maybe_start(out);
 }
 
-void Agent::on_start(const std::string& from, const protocol::Start& s) {
-  const int t = beliefs_.task_index(s.task);
+void Agent::on_start(const std::string& from, const protocol::Start& s, const MessageIds& ids) {
+  const int t = ids.task;
   if (t < 0) return;
-  beliefs_.mark_in_execution(t, s.members, beliefs_.task(t).precinfo.execution_cost,
+  beliefs_.mark_in_execution(t, ids.members, beliefs_.task(t).precinfo.execution_cost,
                              beliefs_.task(t).precinfo.estimated_achievement_time);
   if (!cur_ || cur_->task != t || cur_->leader != from) return;
   cur_->started = true;
@@ -554,8 +554,8 @@ void Agent::drop_task(int t) {
   dirty_ = true;
 }
 
-void Agent::on_achieved(const protocol::Achieved& a) {
-  const int t = beliefs_.task_index(a.task);
+void Agent::on_achieved(const MessageIds& ids) {
+  const int t = ids.task;
   if (t < 0) return;
   beliefs_.mark_achieved(t);
   drop_task(t);

@@ -125,15 +125,15 @@ class DEMIR_API Agent {
   void send(const std::string& to, protocol::Body body, Outbox& out);
   void emit(Event e, Outbox& out);
   void handle(const protocol::Message& m, const MessageIds& ids, Outbox& out);
-  void on_announce(const std::string& from, const protocol::Announce& a, Outbox& out);
+  void on_announce(const std::string& from, const protocol::Announce& a, const MessageIds& ids, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
-  void on_award(const std::string& from, const protocol::Award& a, Outbox& out);
+  void on_award(const std::string& from, const protocol::Award& a, const MessageIds& ids, Outbox& out);
   void on_reply(const std::string& from, const protocol::Reply& r, Outbox& out);
   void on_cancel(const std::string& from, const protocol::Cancel& c, Outbox& out);
   void on_ready(const std::string& from, const protocol::Ready& r, Outbox& out);
-  void on_start(const std::string& from, const protocol::Start& s);
-  void on_achieved(const protocol::Achieved& a);
+  void on_start(const std::string& from, const protocol::Start& s, const MessageIds& ids);
+  void on_achieved(const MessageIds& ids);
   void on_stop(const std::string& from, const protocol::Stop& s);
   void on_failed(const std::string& from, const protocol::Failed& f);
   void on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out);

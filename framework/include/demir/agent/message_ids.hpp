@@ -1,7 +1,7 @@
 #pragma once
 // A message's ids as dense indices of one team and one mission, worked out once per message.
 // A broadcast reaches every robot, and each robot looked the same strings up again (sender,
-// a Status's task, coalition and achieved list): on a j30 team that was an eighth of a run
+// task, coalition, a Status's achieved list): on a j30 team that was an eighth of a run
 // (docs/performance.md). The runner resolves each decoded message once for the agents of its
 // process, which share the team's index and the mission; an agent given no ids, or ids of
 // another team or mission, resolves the message itself.
@@ -18,12 +18,12 @@ struct MessageIds {
   const IdIndex* team{nullptr};
   const Mission* mission{nullptr};
   int sender{-1};  // -1: not of the team
-  // A Status's: the sender's task (-1: none, or not of the mission); the entry of its `tasks`
-  // about that task (-1: none); that entry's coalition, sorted, without ids not of the team;
-  // and the achieved list entry by entry (-1: not of the mission).
-  int task{-1};
-  int info{-1};
+  int task{-1};    // the body's task (a Status: the sender's); -1: none, or not of the mission
+  // The body's members (a Status: of the entry in its `tasks` about its task), sorted, without
+  // ids not of the team; and a Status's entry about its task (-1: none) and achieved list
+  // entry by entry (-1: not of the mission).
   std::vector<int> members;
+  int info{-1};
   std::vector<int> achieved;
 
   [[nodiscard]] bool of(const IdIndex& t, const Mission& m) const { return team == &t && mission == &m; }

@@ -149,8 +149,9 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   std::set<std::string> achieved;
   std::map<std::string, int> reqno;
   for (const auto& t : mission.tasks()) reqno[t.id] = t.reqno();
-  std::map<std::string, RobotStats> stats;
-  for (const auto& id : ids) stats[id].last = world->robot(id).pose.position;
+  std::vector<RobotStats> stats(ids.size());  // by agent index
+  for (std::size_t i = 0; i < ids.size(); ++i) stats[i].last = world->robot(ids[i]).pose.position;
+  const IdIndex& agent_index = *plugins.team_index;  // the team's ids, in team order as `ids`
 
   std::ofstream events_out, traj_out;
   if (!options.out_dir.empty()) {
@@ -164,7 +165,8 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   auto log = [&](const agent::Event& e) {
     if (e.type == "task_achieved" && !achieved.insert(e.task).second) return;  // final: once
     if (e.type == "task_achieved") {
-      for (const auto& r : e.robots) ++stats[r].tasks;
+      for (const auto& r : e.robots)
+        if (const int i = agent_index.find(r); i >= 0) ++stats[static_cast<std::size_t>(i)].tasks;
       result.completion_time = e.t;
     }
     if (e.type == "reqno_changed" && e.reqno) reqno[e.task] = std::max(reqno[e.task], *e.reqno), restaff = true;
@@ -251,7 +253,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
 
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const auto st = world->robot(ids[i]);
-      auto& s = stats[ids[i]];
+      auto& s = stats[i];
       s.path += distance(s.last, st.pose.position);
       s.last = st.pose.position;
       if (traj_out.is_open() && step_index % traj_every == 0) {
@@ -289,7 +291,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     }
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (is_dead[i]) continue;
-      (agents[i]->busy() ? stats[ids[i]].busy : stats[ids[i]].idle) += dt;
+      (agents[i]->busy() ? stats[i].busy : stats[i].idle) += dt;
     }
     world->step(dt);
     ++step_index;
@@ -307,7 +309,11 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     s["tasks_achieved"] = result.tasks_achieved;
     s["completion_time_s"] = result.completion_time;
     double total_path = 0;
-    for (const auto& [id, st] : stats) total_path += st.path;
+    // Summed in id order, as always: the same run gives the same bits whatever the team's order.
+    std::vector<std::size_t> by_id(ids.size());
+    for (std::size_t i = 0; i < by_id.size(); ++i) by_id[i] = i;
+    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+    for (const std::size_t i : by_id) total_path += stats[i].path;
     s["total_path_length_m"] = total_path;
     s["messages_sent"] = result.transport.sent;
     s["bytes_sent"] = result.transport.bytes_sent;
@@ -316,8 +322,9 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     s["messages_refused"] = result.refused;
     s["seed"] = config.seed;
     Json robots = Json::object();
-    for (const auto& id : ids) {
-      const auto& st = stats[id];
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto& id = ids[i];
+      const auto& st = stats[i];
       robots[id] = {{"busy_s", st.busy}, {"idle_s", st.idle}, {"path_length_m", st.path}, {"tasks", st.tasks},
                     {"failed", dead.count(id) > 0}};
     }

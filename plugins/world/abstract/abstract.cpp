@@ -1,5 +1,6 @@
 // abstract: a world without space, for scheduling problems (PSPLIB) where only time and
 // resources matter. Robots stay where they start and ignore motion commands; the clock runs.
+#include <demir/core/id_index.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <cmath>
@@ -25,13 +26,15 @@ class Abstract final : public demir::WorldModel {
 
   void setup(const demir::Scenario& scenario, const demir::Team& team, std::uint64_t) override {
     robots_.clear();
+    states_.clear();
     objects_.clear();
     time_ = 0.0;
     // Positions mean nothing here; robots without a start sit at the origin, so no seed is needed.
     for (const auto& r : team.robots) {
       demir::RobotState s;
       s.pose = r.start.value_or(demir::Pose2{});
-      if (!robots_.emplace(r.id, s).second) throw demir::InputError("duplicate robot id '" + r.id + "'");
+      if (!robots_.add(r.id)) throw demir::InputError("duplicate robot id '" + r.id + "'");
+      states_.push_back(s);
     }
     for (const auto& o : scenario.objects) objects_[o.id] = o.pose.value_or(demir::Pose2{});
   }
@@ -60,14 +63,16 @@ class Abstract final : public demir::WorldModel {
  private:
   template <class Self>
   static auto& state_of(Self& self, const std::string& id) {
-    const auto it = self.robots_.find(id);
-    if (it == self.robots_.end()) throw std::invalid_argument("abstract: no robot '" + id + "'");
-    return it->second;
+    const int i = self.robots_.find(id);
+    if (i < 0) throw std::invalid_argument("abstract: no robot '" + id + "'");
+    return self.states_[static_cast<std::size_t>(i)];
   }
   demir::RobotState& state(const std::string& id) { return state_of(*this, id); }
   [[nodiscard]] const demir::RobotState& state(const std::string& id) const { return state_of(*this, id); }
 
-  std::map<std::string, demir::RobotState> robots_;
+  // The runner asks for every robot every step: a flat index, not a tree of string compares.
+  demir::IdIndex robots_;
+  std::vector<demir::RobotState> states_;
   std::map<std::string, demir::Pose2> objects_;
   double time_{0.0};
 };

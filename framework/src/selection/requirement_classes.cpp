@@ -25,34 +25,35 @@ bool fits(const std::vector<int>& have, const std::vector<int>& need) {
 
 // Max flow source -> profile (alive) -> slot (count) -> sink on a graph of a few dozen nodes:
 // a robot fills at most one slot, so the slots can be staffed iff the flow equals reqno.
-int max_matching(const std::vector<int>& supply, const std::vector<int>& demand,
-                 const std::vector<std::vector<char>>& fit) {
+// Every agent computes every class at start-up: flat arrays, allocated once per call.
+int max_matching(const std::vector<int>& supply, const std::vector<int>& demand, const std::vector<char>& fit) {
   const std::size_t P = supply.size(), S = demand.size();
   const std::size_t N = P + S + 2, src = P + S, dst = P + S + 1;
-  std::vector<std::vector<int>> cap(N, std::vector<int>(N, 0));
-  for (std::size_t p = 0; p < P; ++p) cap[src][p] = supply[p];
-  for (std::size_t s = 0; s < S; ++s) cap[P + s][dst] = demand[s];
+  std::vector<int> cap(N * N, 0);
+  auto c = [&](std::size_t u, std::size_t v) -> int& { return cap[u * N + v]; };
+  for (std::size_t p = 0; p < P; ++p) c(src, p) = supply[p];
+  for (std::size_t s = 0; s < S; ++s) c(P + s, dst) = demand[s];
   for (std::size_t p = 0; p < P; ++p)
     for (std::size_t s = 0; s < S; ++s)
-      if (fit[p][s]) cap[p][P + s] = supply[p];
+      if (fit[p * S + s]) c(p, P + s) = supply[p];
   int flow = 0;
-  std::vector<std::size_t> parent(N);
+  std::vector<std::size_t> parent(N), queue(N);
   for (;;) {
     std::fill(parent.begin(), parent.end(), N);
     parent[src] = src;
-    std::vector<std::size_t> queue{src};
-    for (std::size_t q = 0; q < queue.size() && parent[dst] == N; ++q)
+    std::size_t head = 0, tail = 0;
+    queue[tail++] = src;
+    while (head < tail && parent[dst] == N) {
+      const std::size_t u = queue[head++];
       for (std::size_t v = 0; v < N; ++v)
-        if (parent[v] == N && cap[queue[q]][v] > 0) {
-          parent[v] = queue[q];
-          queue.push_back(v);
-        }
+        if (parent[v] == N && c(u, v) > 0) parent[v] = u, queue[tail++] = v;
+    }
     if (parent[dst] == N) return flow;
-    int push = cap[parent[dst]][dst];
-    for (std::size_t v = dst; v != src; v = parent[v]) push = std::min(push, cap[parent[v]][v]);
+    int push = c(parent[dst], dst);
+    for (std::size_t v = dst; v != src; v = parent[v]) push = std::min(push, c(parent[v], v));
     for (std::size_t v = dst; v != src; v = parent[v]) {
-      cap[parent[v]][v] -= push;
-      cap[v][parent[v]] += push;
+      c(parent[v], v) -= push;
+      c(v, parent[v]) += push;
     }
     flow += push;
   }
@@ -63,7 +64,7 @@ int max_matching(const std::vector<int>& supply, const std::vector<int>& demand,
 ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
   const std::vector<int> counts = counts_for(r, reqno);
   const std::size_t S = counts.size(), P = profiles_.size();
-  std::vector<std::vector<char>> fit(P, std::vector<char>(S, 0));
+  std::vector<char> fit(P * S, 0);  // fit[p * S + k]: profile p can fill slot k
   std::vector<int> supply(P);
   ClassInfo info;
   for (std::size_t p = 0; p < P; ++p) {
@@ -71,15 +72,16 @@ ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
     bool any = false;
     // A slot whose count dropped to 0 has no place to fill: nobody fits it.
     for (std::size_t k = 0; k < S; ++k)
-      any |= (fit[p][k] = counts[k] > 0 && fits(profiles_[p].caps, r.slot_caps[k])) != 0;
+      any |= (fit[p * S + k] = counts[k] > 0 && fits(profiles_[p].caps, r.slot_caps[k])) != 0;
     if (any) info.others += profiles_[p].alive;
   }
+  const auto self = static_cast<std::size_t>(self_profile_);
   for (std::size_t k = 0; k < S; ++k) {
-    if (!fit[static_cast<std::size_t>(self_profile_)][k]) continue;
+    if (!fit[self * S + k]) continue;
     info.suitable = true;
     int fitting = 0;
     for (std::size_t p = 0; p < P; ++p)
-      if (fit[p][k]) fitting += profiles_[p].alive;
+      if (fit[p * S + k]) fitting += profiles_[p].alive;
     info.pct = std::max(info.pct, static_cast<double>(counts[k]) / fitting);  // fitting >= 1: self
   }
   if (info.suitable) --info.others;

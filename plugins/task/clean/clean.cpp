@@ -9,7 +9,6 @@
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
-#include <sstream>
 #include <utility>
 
 namespace {
@@ -97,9 +96,10 @@ class CleanExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out << "in_place=" << (in_place_ ? 1 : 0) << ";next_waypoint=" << cover_->next_waypoint();
-    return out.str();
+    return demir::SavedStateWriter()
+        .flag("in_place", in_place_)
+        .count("next_waypoint", static_cast<long>(cover_->next_waypoint()))
+        .str();
   }
   // The lanes already swept are replayed through the FollowPath (a state at each waypoint
   // passes it), so the path resumes at the saved waypoint.

@@ -13,7 +13,6 @@
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 namespace {
 
@@ -118,10 +117,13 @@ class DeliverExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out << "phase=" << static_cast<int>(phase_) << ";arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts()
-        << ";searching=" << (grip_.searching() ? 1 : 0) << ";candidates=" << grip_.candidates_tried();
-    return out.str();
+    return demir::SavedStateWriter()
+        .count("phase", static_cast<int>(phase_))
+        .flag("arrived", arrived_)
+        .count("grip_attempts", grip_.attempts())
+        .flag("searching", grip_.searching())
+        .count("candidates", grip_.candidates_tried())
+        .str();
   }
   // As pickup: a state saved mid-search is refused (the spiral is not saved). In the carry phase
   // the item is in the gripper, where the world left it, so carrying simply goes on.

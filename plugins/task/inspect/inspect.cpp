@@ -72,10 +72,7 @@ class InspectExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out.precision(17);
-    out << "in_place=" << (in_place_ ? 1 : 0) << ";dwelled=" << dwelled_;
-    return out.str();
+    return demir::SavedStateWriter().flag("in_place", in_place_).number("dwelled", dwelled_).str();
   }
   bool restore(const std::string& saved) override {
     demir::SavedState s(saved);

@@ -9,7 +9,6 @@
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 namespace {
 
@@ -67,10 +66,7 @@ class LocateExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out.precision(17);
-    out << "found=" << (found_ ? 1 : 0) << ";start_distance=" << start_.value_or(-1.0);
-    return out.str();
+    return demir::SavedStateWriter().flag("found", found_).number("start_distance", start_.value_or(-1.0)).str();
   }
   bool restore(const std::string& saved) override {
     demir::SavedState s(saved);

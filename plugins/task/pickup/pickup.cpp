@@ -9,7 +9,6 @@
 #include <demir/planning/target.hpp>
 #include <demir/sdk/register.hpp>
 
-#include <sstream>
 
 namespace {
 
@@ -69,10 +68,12 @@ class PickupExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out << "arrived=" << (arrived_ ? 1 : 0) << ";grip_attempts=" << grip_.attempts() << ";searching=" << (grip_.searching() ? 1 : 0)
-        << ";candidates=" << grip_.candidates_tried();
-    return out.str();
+    return demir::SavedStateWriter()
+        .flag("arrived", arrived_)
+        .count("grip_attempts", grip_.attempts())
+        .flag("searching", grip_.searching())
+        .count("candidates", grip_.candidates_tried())
+        .str();
   }
   // A state saved in the middle of a search is refused: the search's spiral is not saved, so a
   // resumed member starts afresh rather than pretend to continue it.

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <utility>
 
 namespace {
@@ -143,10 +142,7 @@ class PushExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out.precision(17);
-    out << "in_place=" << (in_place_ ? 1 : 0) << ";still=" << pushed_still_;
-    return out.str();
+    return demir::SavedStateWriter().flag("in_place", in_place_).number("still", pushed_still_).str();
   }
   // The stall watch restarts from where the box is now (its anchor is not saved).
   bool restore(const std::string& saved) override {

@@ -59,10 +59,7 @@ class WorkExecution final : public demir::TaskExecution {
   }
 
   [[nodiscard]] std::string save() const override {
-    std::ostringstream out;
-    out.precision(17);
-    out << "worked=" << worked_ << ";in_place=" << (in_place_ ? 1 : 0);
-    return out.str();
+    return demir::SavedStateWriter().number("worked", worked_).flag("in_place", in_place_).str();
   }
   bool restore(const std::string& saved) override {
     demir::SavedState s(saved);

@@ -1,6 +1,7 @@
 #pragma once
-// Reads back the "key=value;key=value" state the shipped task types' TaskExecution::save()
-// writes, for their restore(). Header-only, so each plugin carries its own copy (no kernel ABI).
+// The "key=value;key=value" state the shipped task types' TaskExecution::save() writes
+// (SavedStateWriter) and restore() reads back (SavedState). Header-only, so each plugin carries
+// its own copy (no kernel ABI).
 // Every getter marks its key read; ok() says the text parsed, every key asked for was there
 // with a value of its kind, and no key was left unread (a state some other version wrote).
 #include <charconv>
@@ -66,6 +67,33 @@ class SavedState {
   std::map<std::string, std::string, std::less<>> values_;
   std::size_t read_{0};
   bool ok_{true};
+};
+
+// Writes numbers in the shortest text that reads back as the same double (std::to_chars): a
+// coalition member's state goes into every status it sends, so no stream, no locale.
+class SavedStateWriter {
+ public:
+  SavedStateWriter& number(std::string_view key, double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return put(key, std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+  }
+  SavedStateWriter& count(std::string_view key, long v) {
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return put(key, std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+  }
+  SavedStateWriter& flag(std::string_view key, bool v) { return put(key, v ? "1" : "0"); }
+  // Hands the text over (the writer is left empty): it ends a chain of calls.
+  [[nodiscard]] std::string str() { return std::move(text_); }
+
+ private:
+  SavedStateWriter& put(std::string_view key, std::string_view value) {
+    if (!text_.empty()) text_ += ';';
+    text_.append(key).append("=").append(value);
+    return *this;
+  }
+  std::string text_;
 };
 
 }  // namespace demir

@@ -34,7 +34,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Protobuf REQUIRED)
-find_package(ZLIB REQUIRED)
+# ISA-L's CRC-32 (the wire frame's checksum; the same CRC as zlib's): SIMD, several times faster
+# than zlib's on the ~100-byte messages every robot sends (docs/protocol.md, Frame).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 # GoogleTest is needed even without the test suite: the SDK's contract suites are gtest programs.
 find_package(GTest REQUIRED)
 include(GoogleTest)

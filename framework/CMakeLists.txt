@@ -15,7 +15,7 @@ target_include_directories(demir PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(demir
   PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE Boost::headers ZLIB::ZLIB spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers PkgConfig::ISAL spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(demir PRIVATE BOOST_DLL_USE_STD_FS DEMIR_KERNEL_BUILDING
   DEMIR_PLUGIN_BUILD_DIR="${DEMIR_PLUGIN_BUILD_DIR}"
   DEMIR_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${DEMIR_PLUGIN_INSTALL_DIR}")

@@ -8,7 +8,7 @@ packages=(
   libboost-dev libeigen3-dev libode-dev libbox2d-dev
   libzmq3-dev cppzmq-dev libsodium-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libprotobuf-dev protobuf-compiler zlib1g-dev libmimalloc-dev
+  libprotobuf-dev protobuf-compiler libisal-dev libmimalloc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
 )

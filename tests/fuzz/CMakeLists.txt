@@ -32,7 +32,7 @@ add_library(demir_fuzz_kernel STATIC
   ${kernel}/src/psplib/instance.cpp
   ${kernel}/src/psplib/optimum.cpp)
 target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include)
-target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf ZLIB::ZLIB
+target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf PkgConfig::ISAL
   PRIVATE Boost::headers)
 target_compile_options(demir_fuzz_kernel PRIVATE -fsanitize=fuzzer-no-link)
 # codec.cpp includes "proto/demir_wire.pb.h", as laid out in the kernel's build folder. protoc

@@ -1,5 +1,6 @@
 #include <demir/protocol/codec.hpp>
 
+#include <boost/crc.hpp>
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -63,6 +64,21 @@ TEST(Codec, CorruptedByteIsRefused) {
   const auto d = decode(bytes);
   EXPECT_FALSE(d);
   EXPECT_NE(d.error.find("checksum"), std::string::npos) << d.error;
+}
+
+// The frame's last four bytes are the standard CRC-32 (IEEE 802.3, as zlib's and Boost's) of
+// the rest, little-endian: a peer built with any CRC library reads the same frames.
+TEST(Codec, TheChecksumIsTheStandardCrc32OfTheBody) {
+  for (const auto& m : one_of_each()) {
+    const auto bytes = encode(m);
+    ASSERT_GT(bytes.size(), 4u);
+    boost::crc_32_type crc;
+    crc.process_bytes(bytes.data(), bytes.size() - 4);
+    std::uint32_t framed = 0;
+    for (int i = 0; i < 4; ++i)
+      framed |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[bytes.size() - 4 + i])) << (8 * i);
+    EXPECT_EQ(framed, crc.checksum()) << type_name(m.body);
+  }
 }
 
 TEST(Codec, GarbageIsRefused) {

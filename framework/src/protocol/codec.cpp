@@ -2,7 +2,7 @@
 
 #include "proto/demir_wire.pb.h"  // protobuf_generate keeps the proto/ folder
 
-#include <zlib.h>
+#include <isa-l/crc.h>
 
 #include <cmath>
 #include <type_traits>
@@ -40,11 +40,18 @@ class Scratch {
   google::protobuf::Arena arena_;
 };
 
-// CRC-32 (IEEE 802.3, the same as boost::crc_32_type, so the wire is unchanged): zlib's is
-// several times faster than a byte-wise table, and every delivered copy is checked.
+// CRC-32 (IEEE 802.3, the same as zlib's and boost::crc_32_type, so the wire is unchanged;
+// tests/protocol checks it against Boost's). ISA-L's folds with carry-less multiplication:
+// 18 ns for a 90-byte status where zlib's table took 100, and every message is checked once
+// sent and once received. Its AVX-512 kernel (ISA-L 2.30) returns with the vector registers'
+// upper halves dirty, which made every later SSE instruction of the process slower (string
+// copies ran at half speed: the j30 benchmark took 1.6x as long); vzeroupper clears them.
 std::uint32_t crc32(std::string_view bytes) {
-  return static_cast<std::uint32_t>(
-      ::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
+  const std::uint32_t crc = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx")) __asm__ volatile("vzeroupper" ::: "memory");
+#endif
+  return crc;
 }
 
 void to_wire(const Body& body, wire::WireMessage& w) {

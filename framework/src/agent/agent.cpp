@@ -437,7 +437,7 @@ void Agent::announce_deferred(Outbox& out) {
   if (cur_ || next_ || !auctions_.empty() || beliefs_.task(t).state() != TaskState::open) return;
   if (const auto it = retry_after_.find(t); it != retry_after_.end() && now_ < it->second) return;
   for (const auto& [key, h] : heard_)
-    if (h.announce.task == task(t).id) return;  // announced by someone else: our bid is in
+    if (h.task == t) return;  // announced by someone else: our bid is in
   if (!staffable_now(t)) return;
   open_auction(t, {}, out);
 }
@@ -464,7 +464,7 @@ void Agent::decide(Outbox& out) {
   // Someone's auction for it is open: bid there (already done on its announce) rather than
   // start a competing one.
   for (const auto& [key, h] : heard_)
-    if (h.announce.task == task(d.task).id) return;
+    if (h.task == d.task) return;
   if (!staffable_now(d.task)) return;  // re-decided when beliefs change (a robot frees up)
   if (!cur_ && !(deferred_ == d.task && deferred_at_ < now_) && defers_announce(d.task)) {
     deferred_ = d.task, deferred_at_ = now_;

@@ -130,6 +130,7 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
   if (t < 0 || beliefs_.achieved(t)) return;
   auto& h = heard_[{from, a.auction}];
   h.announce = a;
+  h.task = t;
   h.auctioneer = from;
   h.heard_at = now_;
   // Our own coalition's leader regathers (lost member, reqno up): wait for the newcomers.
@@ -178,7 +179,7 @@ void Agent::rank_announces(const Inbox& inbox) {
 void Agent::bid_in_best(int t, Outbox& out) {
   HeardAuction* best = nullptr;
   for (auto& [key, h] : heard_)
-    if (h.announce.task == task(t).id &&
+    if (h.task == t &&
         (!best || better(!h.announce.members.empty(), h.announce.cost, key.first, !best->announce.members.empty(),
                          best->announce.cost, best->auctioneer)))
       best = &h;
@@ -186,7 +187,7 @@ void Agent::bid_in_best(int t, Outbox& out) {
 }
 
 void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out) {
-  const int t = beliefs_.task_index(h.announce.task);
+  const int t = h.task;
   if (h.bid || t < 0 || beliefs_.achieved(t) || contains(h.announce.members, id())) return;
   if (!suitable(id(), t) || !beliefs_.predecessors_achieved(t)) return;
   if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
@@ -208,7 +209,7 @@ void Agent::join(int t, Outbox& out) {
   if (b.state() != TaskState::in_execution || b.coalition.empty() || commitment(t)) return;
   bool open = false;
   for (auto& [key, h] : heard_)
-    if (h.announce.task == task(t).id) {
+    if (h.task == t) {
       open = true;
       maybe_bid(h.auctioneer, h, out);
     }
@@ -258,9 +259,10 @@ void Agent::forget_outranked(const std::string& auctioneer, std::uint64_t auctio
   const auto it = heard_.find({auctioneer, auction});
   if (it == heard_.end()) return;
   const auto& w = it->second.announce;
+  const int task = it->second.task;
   std::erase_if(heard_, [&](const auto& kv) {
     const auto& h = kv.second.announce;
-    return kv.first != it->first && h.task == w.task && h.members.empty() &&
+    return kv.first != it->first && kv.second.task == task && h.members.empty() &&
            better(!w.members.empty(), w.cost, auctioneer, false, h.cost, kv.first.first);
   });
 }

@@ -116,6 +116,7 @@ class DEMIR_API Agent {
   };
   struct HeardAuction {
     protocol::Announce announce;
+    int task{-1};  // announce.task's index (decisions scan every auction heard)
     std::string auctioneer;
     bool bid{false};
     double heard_at{0.0};  // s; forgotten after failure_timeout (its award or cancel was lost)

@@ -192,6 +192,8 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   long step_index = 0;
   DecodeCache decoded(plugins.team_index.get(), mission);
   agent::Inbox inbox;
+  std::vector<const Envelope*> envelopes;  // a round's, as the transport holds them
+  std::vector<std::shared_ptr<const Envelope>> held;
   const long traj_every = options.trajectory_period > 0 ? std::max(1L, std::lround(options.trajectory_period / dt)) : 1;
 
   while (true) {
@@ -219,10 +221,10 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     for (int round = 0, restep = 0; round < options.max_rounds; ++round) {
       bool delivered = false;
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        auto envelopes = transport->receive_shared(ids[i]);
+        transport->receive_view(ids[i], envelopes, held);
         if (is_dead[i] || envelopes.empty()) continue;
         inbox.clear();
-        for (const auto& e : envelopes) {
+        for (const auto* e : envelopes) {
           if (const auto d = decoded.decode(e->payload); d.message) inbox.push_back(d);
           else ++result.refused;
         }

@@ -90,6 +90,17 @@ class Ideal final : public demir::Transport {
     return got;
   }
 
+  void receive_view(const std::string& robot, std::vector<const demir::Envelope*>& out,
+                    std::vector<std::shared_ptr<const demir::Envelope>>& hold) override {
+    if (!instant_) return Transport::receive_view(robot, out, hold);
+    hold.clear();
+    out.clear();
+    const int r = open_ ? index_.find(robot) : -1;
+    if (r < 0) return;
+    log_.take(static_cast<std::uint32_t>(r), out);  // the log keeps them until the next take
+    stats_.delivered += out.size();
+  }
+
   [[nodiscard]] std::optional<double> next_delivery() const override {
     return instant_ ? log_.next() : mailbox_.next();
   }

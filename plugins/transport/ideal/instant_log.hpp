@@ -46,22 +46,32 @@ class InstantLog {
 
   // Everything for `robot` since its last take, in release order.
   std::vector<std::shared_ptr<const Envelope>> take(std::uint32_t robot) {
+    std::vector<const Envelope*> view;
+    take(robot, view);
+    std::vector<std::shared_ptr<const Envelope>> out;
+    out.reserve(view.size());
+    for (std::size_t i = 0; i < view.size(); ++i) out.push_back(log_[picked_[i]].message);
+    return out;
+  }
+  // The same as pointers, valid until the next take or clear(): entries are dropped only at a
+  // take, before it reads.
+  void take(std::uint32_t robot, std::vector<const Envelope*>& out) {
+    trim();
     picked_.clear();
     const std::uint64_t end = base_ + log_.size();
     for (std::uint64_t k = cursor_[robot]; k < end; ++k)
       if (reaches(log_[static_cast<std::size_t>(k - base_)], robot)) picked_.push_back(static_cast<std::uint32_t>(k - base_));
     cursor_[robot] = end;
-    std::vector<std::shared_ptr<const Envelope>> out;
-    out.reserve(picked_.size());
     // Group by send time (the log is in time order, so each time is one run), then by rank.
     for (std::size_t from = 0; from < picked_.size();) {
       std::size_t to = from + 1;
       while (to < picked_.size() && log_[picked_[to]].at == log_[picked_[from]].at) ++to;
-      by_rank(from, to, out);
+      by_rank(from, to);
       from = to;
     }
-    trim();
-    return out;
+    out.clear();
+    out.reserve(picked_.size());
+    for (const std::uint32_t i : picked_) out.push_back(log_[i].message.get());
   }
 
   // How many entries are still to be taken (each broadcast counts per receiver).
@@ -99,26 +109,22 @@ class InstantLog {
     if (e.to == kEveryone ? e.sender == robot : e.to != robot) return false;
     return !off_air_[e.epoch][robot];
   }
-  // A stable sort of picked_[from, to) by sender rank, appended to `out`: an insertion sort for
-  // a few entries, else a counting sort (its O(n) pass over the ranks would cost a quiet round
-  // n^2 on a team of n).
-  void by_rank(std::size_t from, std::size_t to, std::vector<std::shared_ptr<const Envelope>>& out) {
+  // picked_[from, to) stably sorted by sender rank, in place: an insertion sort for a few
+  // entries, else a counting sort (its O(n) pass over the ranks would cost a quiet round n^2
+  // on a team of n).
+  void by_rank(std::size_t from, std::size_t to) {
+    const auto rank = [&](std::uint32_t i) { return rank_[log_[i].sender]; };
     if (to - from <= 16) {
-      const auto rank = [&](std::size_t i) { return rank_[log_[picked_[i]].sender]; };
       for (std::size_t i = from + 1; i < to; ++i)
-        for (std::size_t j = i; j > from && rank(j - 1) > rank(j); --j) std::swap(picked_[j - 1], picked_[j]);
-      for (std::size_t i = from; i < to; ++i) out.push_back(log_[picked_[i]].message);
+        for (std::size_t j = i; j > from && rank(picked_[j - 1]) > rank(picked_[j]); --j) std::swap(picked_[j - 1], picked_[j]);
       return;
     }
     std::fill(bucket_.begin(), bucket_.end(), 0);
-    for (std::size_t i = from; i < to; ++i) ++bucket_[rank_[log_[picked_[i]].sender] + 1];
+    for (std::size_t i = from; i < to; ++i) ++bucket_[rank(picked_[i]) + 1];
     for (std::size_t r = 1; r < bucket_.size(); ++r) bucket_[r] += bucket_[r - 1];
-    const std::size_t start = out.size();
-    out.resize(start + (to - from));
-    for (std::size_t i = from; i < to; ++i) {
-      const auto& e = log_[picked_[i]];
-      out[start + bucket_[rank_[e.sender]]++] = e.message;
-    }
+    sorted_.resize(to - from);
+    for (std::size_t i = from; i < to; ++i) sorted_[bucket_[rank(picked_[i])]++] = picked_[i];
+    std::copy(sorted_.begin(), sorted_.end(), picked_.begin() + static_cast<std::ptrdiff_t>(from));
   }
   // Entries every robot has read are dropped, in halves so that erasing stays amortised O(1).
   void trim() {
@@ -135,7 +141,7 @@ class InstantLog {
   std::vector<Entry> log_;
   std::uint64_t base_{0};              // absolute index of log_[0]
   std::vector<std::vector<char>> off_air_;  // by epoch, by robot index
-  std::vector<std::uint32_t> picked_, bucket_;
+  std::vector<std::uint32_t> picked_, bucket_, sorted_;
 };
 
 }  // namespace demir::ideal

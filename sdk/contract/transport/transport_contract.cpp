@@ -127,6 +127,62 @@ TEST_F(TransportContract, SharedReceiveDeliversWhatReceiveWould) {
   EXPECT_EQ(transport_->stats().delivered, 15u);
 }
 
+// receive_view() is the runner's path too: the same deliveries as pointers, which stay valid
+// until the next receive call, whatever is sent meanwhile (the runner sends its agents' replies
+// between two receives).
+TEST_F(TransportContract, ViewReceiveDeliversWhatReceiveWould) {
+  MAKE_OR_SKIP("{}");
+  for (int i = 0; i < 5; ++i) {
+    transport_->send({"a", "", "all " + std::to_string(i)});
+    transport_->send({"c", "b", "to b " + std::to_string(i)});
+  }
+  const auto copied = recv("c");
+  std::vector<const demir::Envelope*> view;
+  std::vector<std::shared_ptr<const demir::Envelope>> hold;
+  transport_->receive_view("b", view, hold);
+  ASSERT_EQ(copied.size(), 5u);
+  ASSERT_EQ(view.size(), 10u);
+  for (int i = 0; i < 200; ++i) transport_->send({"b", "", "later " + std::to_string(i)});  // may grow its queues
+  std::vector<std::string> from_a, from_c;
+  for (const auto* e : view) {
+    ASSERT_NE(e, nullptr);
+    (e->from == "a" ? from_a : from_c).push_back(e->payload.str());
+    EXPECT_EQ(e->to, e->from == "a" ? "" : "b");
+  }
+  ASSERT_EQ(from_a.size(), 5u);
+  ASSERT_EQ(from_c.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(from_a[i], copied[i].payload.str()) << "in per-sender order";
+    EXPECT_EQ(from_c[i], "to b " + std::to_string(i)) << "in per-sender order";
+  }
+  transport_->receive_view("b", view, hold);
+  EXPECT_TRUE(view.empty()) << "taken once";
+  EXPECT_EQ(transport_->stats().delivered, 15u);
+}
+
+// Many rounds, every robot viewing each: the views stay right while the transport drops what
+// everyone has read.
+TEST_F(TransportContract, ViewsStayRightOverManyRounds) {
+  MAKE_OR_SKIP("{}");
+  std::vector<const demir::Envelope*> view;
+  std::vector<std::shared_ptr<const demir::Envelope>> hold;
+  std::uint64_t expected = 0;
+  for (int round = 0; round < 300; ++round) {
+    for (const char* s : {"a", "b", "c"}) transport_->send({s, "", std::string(s) + std::to_string(round)});
+    for (const char* r : {"a", "b", "c"}) {
+      transport_->receive_view(r, view, hold);
+      std::vector<std::string> got;
+      for (const auto* e : view) got.push_back(e->payload.str());
+      std::vector<std::string> want;
+      for (const char* s : {"a", "b", "c"})
+        if (std::string(s) != r) want.push_back(std::string(s) + std::to_string(round));
+      ASSERT_EQ(got, want) << "round " << round << ", robot " << r;
+      expected += want.size();
+    }
+  }
+  EXPECT_EQ(transport_->stats().delivered, expected);
+}
+
 TEST_F(TransportContract, BroadcastReachesEveryoneButTheSender) {
   MAKE_OR_SKIP("{}");
   transport_->send({"a", "", std::string("\0\x01\xff", 3)});  // payloads are bytes, not text

@@ -65,6 +65,17 @@ class DEMIR_API Transport : public Plugin {
     for (auto& e : got) out.push_back(std::make_shared<const Envelope>(std::move(e)));
     return out;
   }
+  // The same as pointers into the transport's own envelopes, without a reference count per
+  // delivery (the runner's path: every robot reads every broadcast, and each copy of a shared
+  // pointer is an atomic add and subtract). Valid until the next receive call or close().
+  // `hold` keeps alive what the pointers point to where a transport needs it; the default
+  // fills it with receive_shared()'s result.
+  virtual void receive_view(const std::string& robot, std::vector<const Envelope*>& out,
+                            std::vector<std::shared_ptr<const Envelope>>& hold) {
+    hold = receive_shared(robot);
+    out.clear();
+    for (const auto& e : hold) out.push_back(e.get());
+  }
   // Simulated time of the next message still in flight, nullopt when nothing is.
   [[nodiscard]] virtual std::optional<double> next_delivery() const = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;

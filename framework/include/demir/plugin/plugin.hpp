@@ -27,7 +27,8 @@ inline namespace v1 {
 // Bumped whenever Info, Plugin or any kind's interface changes incompatibly.
 // 2: TaskExecution::restore(), ExecutionContext::capacity(), Progress::capacity_delta.
 // 3: Envelope::payload is a shared Payload; Mission's id index is an IdIndex.
-inline constexpr std::uint32_t kAbiVersion = 4;
+// 4: TransportEnvironment::placement(). 5: Transport::receive_view().
+inline constexpr std::uint32_t kAbiVersion = 5;
 
 enum class Kind : std::uint32_t {
   task_type = 1,

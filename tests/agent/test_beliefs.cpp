@@ -48,4 +48,27 @@ TEST(Beliefs, SharedTeamIndexIsUsedOnlyWhenItIsTheTeams) {
   }
 }
 
+// BeliefSnapshot::alive_version changes exactly when an alive flag does, so a policy that
+// trusts it sees every failure and revival (and compares nothing when none happened).
+TEST(Beliefs, AliveVersionChangesWithEveryAliveFlag) {
+  const Mission mission;
+  const NoCosts costs;
+  const auto team = team_of({"r1", "r2", "r3"});
+  agent::Beliefs b(mission, team, "r1", costs);
+  const auto v0 = b.snapshot().alive_version;
+  EXPECT_NE(v0, 0u) << "kept by the beliefs";
+  b.mark_alive(1);  // already alive: no change
+  EXPECT_EQ(b.snapshot().alive_version, v0);
+  b.mark_failed(1);
+  EXPECT_FALSE(b.alive(1));
+  const auto v1 = b.snapshot().alive_version;
+  EXPECT_NE(v1, v0);
+  b.mark_failed(1);  // already presumed failed
+  EXPECT_EQ(b.snapshot().alive_version, v1);
+  b.mark_alive(1);
+  EXPECT_TRUE(b.alive(1));
+  EXPECT_NE(b.snapshot().alive_version, v1);
+  EXPECT_NE(b.snapshot().alive_version, v0);
+}
+
 }  // namespace

@@ -302,8 +302,9 @@ void repair_equals_rebuild(const std::string& name) {
     SCOPED_TRACE(name + ", seed " + std::to_string(seed));
     const auto w = make_world(seed, 10 + static_cast<int>(seed % 50), 3 + static_cast<int>(seed % 4));
     BeliefSnapshot& s = w->s;
-    const bool versioned = seed % 2 == 0;
+    const bool versioned = seed % 2 == 0;  // team_version and alive_version kept, or both 0
     s.team_version = versioned ? 1 : 0;
+    s.alive_version = versioned ? 1 : 0;
     std::mt19937 rng(seed * 104729);
     auto policy = make_selection_policy(name, Params());
     const int n = static_cast<int>(s.tasks.size());
@@ -340,7 +341,7 @@ void repair_equals_rebuild(const std::string& name) {
             b.reqno = static_cast<int>(rng() % 4);
             break;
           case 5:  // failure or revival
-            if (r != s.self) rb.alive = !rb.alive;
+            if (r != s.self) rb.alive = !rb.alive, s.alive_version += versioned;
             break;
           case 6:
             s.robots.push_back(robot("new" + std::to_string(step), some_caps(rng, 3)));

@@ -189,7 +189,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
     if (n.presumed_failed) {
       // It speaks again: the presumption was wrong (a partition or a long silence).
       n.presumed_failed = false;
-      beliefs_.snapshot().robots[static_cast<std::size_t>(r)].alive = true;
+      beliefs_.mark_alive(r);
       dirty_ = true;
       status_due_ = true;  // it missed our news while cut off: tell it where we stand, all of it
       achieved_whole_at_ = -std::numeric_limits<double>::infinity();
@@ -416,7 +416,7 @@ bool Agent::defers_announce(int t) const {
     if (!(robots[r].id < id()) || !suitable(robots[r].id, t)) continue;
     // Only to a robot whose cost, from where we believe it is, equals ours: the same-task
     // conflict rule would let the lower id win anyway, so no auction is lost by deferring.
-    const auto* spec = setup_.team->find(robots[r].id);
+    const auto* spec = &setup_.team->robots[r];  // beliefs hold the team in its order
     const auto& n = beliefs_.news(static_cast<int>(r));
     if (!spec || !n.known_position) continue;
     const auto& tk = task(t);

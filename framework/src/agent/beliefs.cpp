@@ -36,6 +36,7 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
     if (r.start) n.position = r.start->position, n.known_position = true;
   }
   snap_.team_version = 1;  // the team is fixed for the agent's life
+  snap_.alive_version = 1;
   snap_.self = robot_index(self);
   if (const auto* spec = team.find(self)) snap_.curcs = spec->capacity;
 }
@@ -90,7 +91,13 @@ void Beliefs::mark_open(int t) {
   b.coalition.clear();
 }
 
+void Beliefs::mark_alive(int robot) {
+  auto& r = snap_.robots[static_cast<std::size_t>(robot)];
+  if (!r.alive) r.alive = true, ++snap_.alive_version;
+}
+
 std::vector<int> Beliefs::mark_failed(int robot) {
+  if (snap_.robots[static_cast<std::size_t>(robot)].alive) ++snap_.alive_version;
   snap_.robots[static_cast<std::size_t>(robot)].alive = false;
   snap_.robots[static_cast<std::size_t>(robot)].task = -1;
   std::vector<int> lost;

@@ -32,7 +32,7 @@ class RepairingSelector {
   struct Seen {
     const Mission* mission{nullptr};  // nullptr: nothing valid to repair
     int self{-1};
-    std::uint64_t team_version{0};
+    std::uint64_t team_version{0}, alive_version{0};
     std::vector<TaskState> state;
     std::vector<int> reqno;
     std::vector<char> alive;
@@ -49,6 +49,7 @@ class RepairingSelector {
     }
     seen_.self = s.self;
     seen_.team_version = s.team_version;
+    seen_.alive_version = s.alive_version;
     seen_.alive.resize(s.robots.size());
     seen_.capabilities.resize(s.robots.size());
     for (std::size_t r = 0; r < s.robots.size(); ++r) {
@@ -60,6 +61,8 @@ class RepairingSelector {
     if (s.self != seen_.self || s.robots.size() != seen_.alive.size()) return false;
     // A known, unchanged team version vouches for the capabilities (BeliefSnapshot::team_version).
     const bool same_caps = s.team_version != 0 && s.team_version == seen_.team_version;
+    // And a known, unchanged alive version for the alive flags (BeliefSnapshot::alive_version).
+    if (same_caps && s.alive_version != 0 && s.alive_version == seen_.alive_version) return true;
     for (std::size_t r = 0; r < s.robots.size(); ++r)
       if (s.robots[r].alive != static_cast<bool>(seen_.alive[r]) ||
           (!same_caps && s.robots[r].capabilities != seen_.capabilities[r]))

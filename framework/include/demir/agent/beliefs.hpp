@@ -69,6 +69,7 @@ class Beliefs {
   // Presumed or known failed: out of every coalition; tasks left without members are open again.
   // Returns the tasks that lost it.
   std::vector<int> mark_failed(int robot);
+  void mark_alive(int robot);  // heard again after a presumption
 
   // Duplicate suppression: true the first time (robot, seq) is seen. Reordered messages are
   // accepted if never seen and within the last kSeenWindow sequence numbers below the highest

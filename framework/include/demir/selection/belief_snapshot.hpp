@@ -56,6 +56,10 @@ struct BeliefSnapshot {
   // count). A policy that kept state between calls then compares it instead of every robot's
   // capabilities; 0 = not kept, compared in full.
   std::uint64_t team_version{0};
+  // The same for the robots' `alive` flags: changed whenever one of them changes; 0 = not kept.
+  // A decision otherwise reads every robot's record to find the team unchanged (on a team of 200,
+  // 200 cache lines a decision).
+  std::uint64_t alive_version{0};
 
   [[nodiscard]] int current_task() const { return robots.at(static_cast<std::size_t>(self)).task; }
 

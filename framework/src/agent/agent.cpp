@@ -70,6 +70,10 @@ Agent::Agent(AgentSetup setup)
       for (const auto& c : *req) name(c);
   for (const auto& r : beliefs_.snapshot().robots) caps_.robot.push_back(mask_of(r.capabilities));
   for (const auto& req : required_) caps_.required.push_back(req ? mask_of(*req) : 0);
+  for (const auto& t : setup_.mission->tasks()) {
+    auto& masks = caps_.slots.emplace_back();
+    for (const auto& s : t.slots) masks.push_back(mask_of(s.capabilities));
+  }
 }
 
 Agent::~Agent() = default;
@@ -311,12 +315,11 @@ std::uint64_t Agent::mask_of(const std::vector<std::string>& caps) const {
   return m;
 }
 
-bool Agent::suitable(const std::string& robot, int t) const {
-  const int r = beliefs_.robot_index(robot);
-  if (r < 0) return false;
-  const auto& caps = beliefs_.snapshot().robots[static_cast<std::size_t>(r)].capabilities;
-  for (const auto& s : task(t).slots)
-    if (fits(caps, s.capabilities, t)) return true;
+bool Agent::suitable(int r, int t) const {
+  const auto& slots = task(t).slots;
+  const auto& masks = caps_.slots[static_cast<std::size_t>(t)];
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    if (fits(r, slots[k].capabilities, masks[k], t)) return true;
   return false;
 }
 
@@ -413,7 +416,7 @@ bool Agent::defers_announce(int t) const {
   const int self = beliefs_.snapshot().self;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     if (static_cast<int>(r) == self || !robots[r].alive || robots[r].task >= 0) continue;
-    if (!(robots[r].id < id()) || !suitable(robots[r].id, t)) continue;
+    if (!(robots[r].id < id()) || !suitable(static_cast<int>(r), t)) continue;
     // Only to a robot whose cost, from where we believe it is, equals ours: the same-task
     // conflict rule would let the lower id win anyway, so no auction is lost by deferring.
     const auto* spec = &setup_.team->robots[r];  // beliefs hold the team in its order

@@ -82,7 +82,7 @@ void Agent::close_auction(std::uint64_t aid, Outbox& out) {
     if (r >= 0 && beliefs_.alive(r) && !contains(a.keep, bidder) && std::isfinite(b.cost))
       ranked.emplace_back(b.cost, bidder);
   }
-  if (!contains(a.keep, id()) && !cur_ && std::isfinite(a.own_cost) && suitable(id(), a.task))
+  if (!contains(a.keep, id()) && !cur_ && std::isfinite(a.own_cost) && suitable(beliefs_.snapshot().self, a.task))
     ranked.emplace_back(a.own_cost, id());
   std::sort(ranked.begin(), ranked.end());
   std::vector<std::string> order;
@@ -189,7 +189,7 @@ void Agent::bid_in_best(int t, Outbox& out) {
 void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out) {
   const int t = h.task;
   if (h.bid || t < 0 || beliefs_.achieved(t) || contains(h.announce.members, id())) return;
-  if (!suitable(id(), t) || !beliefs_.predecessors_achieved(t)) return;
+  if (!suitable(beliefs_.snapshot().self, t) || !beliefs_.predecessors_achieved(t)) return;
   if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
   if (cur_ && cur_->task == t) return;
   if (cur_ && cur_->members.size() > 1) return;  // leaving a coalition would stall it

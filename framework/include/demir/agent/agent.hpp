@@ -178,7 +178,7 @@ class DEMIR_API Agent {
   void drop_commitments(Which which);
 
   // helpers
-  [[nodiscard]] bool suitable(const std::string& robot, int task) const;
+  [[nodiscard]] bool suitable(int robot, int task) const;  // by robot index
   [[nodiscard]] bool fits(const std::vector<std::string>& caps, const std::vector<std::string>& slot_caps,
                           int task) const;
   // The same for robot index r, by capability mask (slot_mask = mask_of(slot_caps)).
@@ -249,11 +249,13 @@ class DEMIR_API Agent {
   // loaded). fits() asked the plugin and sorted its answer for every robot it checked.
   std::vector<std::optional<std::vector<std::string>>> required_;
   // The mission's capabilities as bits (at most 64, else `masks` is off and fits() compares
-  // names): each robot's (by index) and each task's required ones.
+  // names): each robot's (by index), each task's required ones and each task's slots' (by task
+  // index, in the mission's slot order; a run-time reqno changes counts, not capabilities).
   struct CapabilityMasks {
     std::map<std::string, int> bit;
     bool masks{true};
     std::vector<std::uint64_t> robot, required;
+    std::vector<std::vector<std::uint64_t>> slots;
   } caps_;
 };
 

@@ -59,10 +59,9 @@ class RepairingSelector {
   }
   [[nodiscard]] bool same_team(const BeliefSnapshot& s) const {
     if (s.self != seen_.self || s.robots.size() != seen_.alive.size()) return false;
-    // A known, unchanged team version vouches for the capabilities (BeliefSnapshot::team_version).
-    const bool same_caps = s.team_version != 0 && s.team_version == seen_.team_version;
-    // And a known, unchanged alive version for the alive flags (BeliefSnapshot::alive_version).
-    if (same_caps && s.alive_version != 0 && s.alive_version == seen_.alive_version) return true;
+    // Known, unchanged versions vouch for the capabilities and the alive flags.
+    const bool same_caps = BeliefSnapshot::unchanged(s.team_version, seen_.team_version);
+    if (same_caps && BeliefSnapshot::unchanged(s.alive_version, seen_.alive_version)) return true;
     for (std::size_t r = 0; r < s.robots.size(); ++r)
       if (s.robots[r].alive != static_cast<bool>(seen_.alive[r]) ||
           (!same_caps && s.robots[r].capabilities != seen_.capabilities[r]))

@@ -102,8 +102,7 @@ std::vector<char> RequirementClasses::set_team(const MissionGraph& g, const Beli
     for (std::uint32_t r = 0; r < g.reqs.size(); ++r) keys_.emplace_back(r, g.reqs[r].reqno);
   }
   bool same_team = !fresh && robot_caps_.size() == s.robots.size() && self_ == s.self;
-  // A known, unchanged team version vouches for the capabilities (BeliefSnapshot::team_version).
-  const bool vouched = s.team_version != 0 && s.team_version == team_version_;
+  const bool vouched = BeliefSnapshot::unchanged(s.team_version, team_version_);  // the capabilities
   for (std::size_t k = 0; same_team && !vouched && k < s.robots.size(); ++k)
     same_team = robot_caps_[k] == s.robots[k].capabilities;
   team_version_ = s.team_version;

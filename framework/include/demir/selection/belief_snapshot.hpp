@@ -60,6 +60,8 @@ struct BeliefSnapshot {
   // A decision otherwise reads every robot's record to find the team unchanged (on a team of 200,
   // 200 cache lines a decision).
   std::uint64_t alive_version{0};
+  // Whether one of those versions, now `version`, still vouches for what was read at `seen`.
+  [[nodiscard]] static bool unchanged(std::uint64_t version, std::uint64_t seen) { return version != 0 && version == seen; }
 
   [[nodiscard]] int current_task() const { return robots.at(static_cast<std::size_t>(self)).task; }
 

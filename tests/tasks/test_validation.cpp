@@ -165,4 +165,27 @@ TEST_F(TaskTypes, LocationsAndDurationsFollowTheWorldView) {
   EXPECT_DOUBLE_EQ(inspect->estimated_duration(task("i", "inspect", "region: dock\ndwell: 4"), view), 4.0);
 }
 
+// deliver and push begin where their object is now and end at their target (planning's
+// object_start / target_end); a world without space, or an object gone, has no location.
+TEST_F(TaskTypes, ObjectMovingTypesBeginAtTheObjectAndEndAtTheTarget) {
+  for (const auto& [id, object] : {std::pair{"deliver", "item_a"}, std::pair{"push", "box_a"}}) {
+    SCOPED_TRACE(id);
+    const auto t = type(id);
+    const demir::ScenarioView here(sc_);
+    const auto to_zone = task("t", id, std::string("object: ") + object + "\ntarget: dock");
+    const auto to_point = task("t", id, std::string("object: ") + object + "\ntarget: [0.5, 3.0]");
+    const auto start = t->start_location(to_zone, here);
+    ASSERT_TRUE(start);
+    EXPECT_EQ(*start, sc_.object(object)->pose->position);
+    EXPECT_EQ(t->final_location(to_zone, here), std::optional<demir::Vec2>(demir::Vec2(2.5, 2.5)));
+    EXPECT_EQ(t->final_location(to_point, here), std::optional<demir::Vec2>(demir::Vec2(0.5, 3.0)));
+    const demir::ScenarioView no_space(sc_, 0.0, false);
+    EXPECT_FALSE(t->start_location(to_zone, no_space));
+    EXPECT_FALSE(t->final_location(to_zone, no_space));
+    demir::Scenario gone = sc_;
+    gone.objects.clear();
+    EXPECT_FALSE(t->start_location(to_zone, demir::ScenarioView(gone)));
+  }
+}
+
 }  // namespace

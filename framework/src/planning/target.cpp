@@ -59,4 +59,15 @@ const WorldObject& read_object(const Params& relinfo, const std::string& key, co
   return *o;
 }
 
+std::optional<Vec2> object_start(const Params& relinfo, const std::string& object_key, const WorldView& w) {
+  if (!w.spatial()) return std::nullopt;
+  const auto p = w.object_pose(relinfo.string(object_key, ""));
+  return p ? std::optional<Vec2>(p->position) : std::nullopt;
+}
+
+std::optional<Vec2> target_end(const Params& relinfo, const std::string& target_key, const WorldView& w) {
+  if (!w.spatial()) return std::nullopt;
+  return read_target(relinfo, target_key, w.scenario()).point;
+}
+
 }  // namespace demir::planning

@@ -68,7 +68,7 @@ class CleanExecution final : public demir::TaskExecution {
       } else {
         ctx.command(cmd);
         if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
-          return failed(p, "stuck on the way to the region");
+          return p.failure("stuck on the way to the region");
         p.detail = "going to the region";
         return p;
       }
@@ -90,7 +90,7 @@ class CleanExecution final : public demir::TaskExecution {
       p.detail = "region covered";
       return p;
     }
-    if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt())) return failed(p, "stuck while cleaning");
+    if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt())) return p.failure("stuck while cleaning");
     p.detail = "cleaning";
     return p;
   }
@@ -121,12 +121,6 @@ class CleanExecution final : public demir::TaskExecution {
   }
 
  private:
-  static Progress failed(Progress p, std::string why) {
-    p.status = Progress::Status::failed;
-    p.detail = std::move(why);
-    return p;
-  }
-
   demir::planning::Region share_;
   demir::planning::StuckMonitor stuck_;
   std::optional<demir::control::FollowPath> cover_;

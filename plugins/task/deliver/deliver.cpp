@@ -57,7 +57,7 @@ class DeliverExecution final : public demir::TaskExecution {
       tracker_.infer({st.pose.position + h * (ctx.spec().radius + item_radius_), st.pose.heading});
     }
     const auto item = tracker_.update(ctx);
-    if (!item) return failed(p, "object '" + object_ + "' is lost");
+    if (!item) return p.failure("object '" + object_ + "' is lost");
     p.in_place = arrived_;
     if (phase_ == Phase::released) {
       if (st.held.empty() && target_.reached(item->position, tolerance_)) {
@@ -78,14 +78,14 @@ class DeliverExecution final : public demir::TaskExecution {
       return p;
     }
     if (phase_ == Phase::carry && st.held != object_) {
-      if (!st.held.empty()) return failed(p, "holding another object '" + st.held + "'");
+      if (!st.held.empty()) return p.failure("holding another object '" + st.held + "'");
       phase_ = Phase::grip;  // dropped on the way: pick it up again
     }
     if (phase_ == Phase::grip) {
       std::string why;
       const auto r = grip_.step(ctx, item->position, why);
       using R = demir::planning::GripSequence::Result;
-      if (r == R::failed) return failed(p, why);
+      if (r == R::failed) return p.failure(why);
       if (r == R::gripping || r == R::held) arrived_ = true;
       p.in_place = arrived_;
       if (r == R::held) {
@@ -93,7 +93,7 @@ class DeliverExecution final : public demir::TaskExecution {
         carry_start_ = demir::distance(item->position, target_.point);
       } else {
         if (stuck_.update(st.pose.position, r == R::approaching || r == R::searching, ctx.dt()))
-          return failed(p, "stuck while approaching '" + object_ + "'");
+          return p.failure("stuck while approaching '" + object_ + "'");
         p.detail = r == R::searching ? "searching for '" + object_ + "'" : "fetching '" + object_ + "'";
         return p;
       }
@@ -109,7 +109,7 @@ class DeliverExecution final : public demir::TaskExecution {
     const auto cmd = go_->step(st);
     ctx.command(cmd);
     if (go_->done()) go_->retarget(target_.point);  // at the point yet the item is not: keep nudging
-    if (stuck_.update(st.pose.position, true, ctx.dt())) return failed(p, "stuck while carrying '" + object_ + "'");
+    if (stuck_.update(st.pose.position, true, ctx.dt())) return p.failure("stuck while carrying '" + object_ + "'");
     const double left = demir::distance(item->position, target_.point);
     p.fraction = carry_start_ > 0.0 ? std::clamp(0.1 + 0.89 * (1.0 - left / carry_start_), 0.1, 0.99) : 0.5;
     p.detail = "carrying '" + object_ + "' to " + (target_.zone.empty() ? std::string("the target point") : "'" + target_.zone + "'");
@@ -161,11 +161,6 @@ class DeliverExecution final : public demir::TaskExecution {
     o.max_speed = ctx.spec().max_speed;
     return o;
   }
-  static Progress failed(Progress p, std::string why) {
-    p.status = Progress::Status::failed;
-    p.detail = std::move(why);
-    return p;
-  }
 
   std::string object_;
   demir::planning::Target target_;
@@ -211,13 +206,10 @@ class Deliver final : public demir::TaskType {
   [[nodiscard]] std::vector<std::string> required_capabilities() const override { return {"gripper"}; }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-transport"; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
-    if (!w.spatial()) return std::nullopt;
-    const auto p = w.object_pose(task.relinfo.string("object", ""));
-    return p ? std::optional<demir::Vec2>(p->position) : std::nullopt;
+    return demir::planning::object_start(task.relinfo, "object", w);
   }
   [[nodiscard]] std::optional<demir::Vec2> final_location(const demir::Task& task, const demir::WorldView& w) const override {
-    if (!w.spatial()) return std::nullopt;
-    return demir::planning::read_target(task.relinfo, "target", w.scenario()).point;
+    return demir::planning::target_end(task.relinfo, "target", w);
   }
   [[nodiscard]] double estimated_duration(const demir::Task& task, const demir::WorldView& w) const override {
     const auto from = start_location(task, w), to = final_location(task, w);

@@ -46,7 +46,7 @@ class InspectExecution final : public demir::TaskExecution {
       if (!go_->done()) {
         ctx.command(cmd);
         if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
-          return failed(p, "stuck on the way to the inspection spot");
+          return p.failure("stuck on the way to the inspection spot");
         p.detail = "going to the inspection spot";
         return p;
       }
@@ -85,11 +85,6 @@ class InspectExecution final : public demir::TaskExecution {
 
  private:
   [[nodiscard]] double fraction() const { return dwell_ > 0.0 ? std::clamp(dwelled_ / dwell_, 0.0, 0.99) : 0.0; }
-  static Progress failed(Progress p, std::string why) {
-    p.status = Progress::Status::failed;
-    p.detail = std::move(why);
-    return p;
-  }
 
   double dwell_;
   demir::planning::StuckMonitor stuck_;

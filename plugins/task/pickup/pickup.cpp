@@ -9,7 +9,6 @@
 #include <demir/planning/target.hpp>
 #include <demir/sdk/register.hpp>
 
-
 namespace {
 
 using demir::Progress;
@@ -48,7 +47,7 @@ class PickupExecution final : public demir::TaskExecution {
     std::string why;
     const auto r = grip_.step(ctx, item ? std::optional<demir::Vec2>(item->position) : std::nullopt, why);
     using R = demir::planning::GripSequence::Result;
-    if (r == R::failed) return failed(p, why);
+    if (r == R::failed) return p.failure(why);
     if (r == R::gripping || r == R::held) arrived_ = true;
     p.in_place = arrived_;
     if (r == R::held) {
@@ -58,7 +57,7 @@ class PickupExecution final : public demir::TaskExecution {
       return p;
     }
     const bool moving = r == R::approaching || r == R::searching;
-    if (stuck_.update(ctx.state().pose.position, moving, ctx.dt())) return failed(p, "stuck while approaching '" + object_ + "'");
+    if (stuck_.update(ctx.state().pose.position, moving, ctx.dt())) return p.failure("stuck while approaching '" + object_ + "'");
     if (item && start_ && *start_ > 0.0)
       p.fraction = std::clamp(0.9 * (1.0 - demir::distance(ctx.state().pose.position, item->position) / *start_), 0.0, 0.9);
     p.detail = r == R::approaching ? "approaching '" + object_ + "'"
@@ -98,11 +97,6 @@ class PickupExecution final : public demir::TaskExecution {
     demir::control::GoToPoseOptions o;
     o.max_speed = ctx.spec().max_speed;
     return o;
-  }
-  static Progress failed(Progress p, std::string why) {
-    p.status = Progress::Status::failed;
-    p.detail = std::move(why);
-    return p;
   }
 
   std::string object_;

@@ -85,7 +85,7 @@ class PushExecution final : public demir::TaskExecution {
       return p;
     }
     const auto box = tracker_.update(ctx);
-    if (!box) return failed(p, "object '" + object_ + "' is lost");
+    if (!box) return p.failure("object '" + object_ + "' is lost");
     const double left = demir::distance(box->position, target_.point);
     if (!start_) start_ = left;
     if (target_.reached(box->position, tolerance_)) {
@@ -109,7 +109,7 @@ class PushExecution final : public demir::TaskExecution {
       } else {
         ctx.command(cmd);
         if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
-          return failed(p, "stuck while getting behind '" + object_ + "'");
+          return p.failure("stuck while getting behind '" + object_ + "'");
         p.detail = "getting behind '" + object_ + "'";
         return p;
       }
@@ -159,11 +159,6 @@ class PushExecution final : public demir::TaskExecution {
     anchor_ = box.position;
     pushed_still_ = 0.0;
   }
-  static Progress failed(Progress p, std::string why) {
-    p.status = Progress::Status::failed;
-    p.detail = std::move(why);
-    return p;
-  }
 
   std::string object_;
   demir::planning::Target target_;
@@ -207,13 +202,10 @@ class Push final : public demir::TaskType {
   }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-transport"; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
-    if (!w.spatial()) return std::nullopt;
-    const auto p = w.object_pose(task.relinfo.string("object", ""));
-    return p ? std::optional<demir::Vec2>(p->position) : std::nullopt;
+    return demir::planning::object_start(task.relinfo, "object", w);
   }
   [[nodiscard]] std::optional<demir::Vec2> final_location(const demir::Task& task, const demir::WorldView& w) const override {
-    if (!w.spatial()) return std::nullopt;
-    return demir::planning::read_target(task.relinfo, "target", w.scenario()).point;
+    return demir::planning::target_end(task.relinfo, "target", w);
   }
   [[nodiscard]] double estimated_duration(const demir::Task& task, const demir::WorldView& w) const override {
     const auto from = start_location(task, w), to = final_location(task, w);

@@ -52,6 +52,14 @@ struct Progress {
   // once per unit: the agent adds each step's delta to curcs, clamped to [0, spec.capacity];
   // +infinity fills up, NaN is ignored. See docs/sdk.md (capacity) for why it is here.
   double capacity_delta{0.0};
+
+  // This progress as a failure for `why`, everything else kept: `return p.failure("stuck")`.
+  [[nodiscard]] Progress failure(std::string why) const {
+    Progress f = *this;
+    f.status = Status::failed;
+    f.detail = std::move(why);
+    return f;
+  }
 };
 
 // One robot's share of executing a task. Made by the plugin: must not outlive its TaskType.

@@ -2,8 +2,10 @@
 // Where a task brings something: a zone id (`target: dock`) or a point (`target: [x, y]`).
 // A point is reached within the task's tolerance; a zone when the thing is inside it.
 #include <demir/config/params.hpp>
+#include <demir/interfaces/world_view.hpp>
 #include <demir/mission/scenario.hpp>
 
+#include <optional>
 #include <string>
 
 namespace demir::planning {
@@ -24,5 +26,11 @@ DEMIR_API Target read_target(const Params& relinfo, const std::string& key, cons
 // must be one of them. Throws InputError at the key (nearest id suggested) otherwise.
 DEMIR_API const WorldObject& read_object(const Params& relinfo, const std::string& key, const Scenario& scenario,
                                          const std::vector<std::string>& kinds = {});
+
+// Where a task that moves an object (deliver, push) begins and ends, as `w` sees the world: the
+// object named by relinfo[object_key] where it is now, and the point of relinfo[target_key].
+// nullopt in a world without space, or for an object `w` does not know (any more).
+DEMIR_API std::optional<Vec2> object_start(const Params& relinfo, const std::string& object_key, const WorldView& w);
+DEMIR_API std::optional<Vec2> target_end(const Params& relinfo, const std::string& target_key, const WorldView& w);
 
 }  // namespace demir::planning

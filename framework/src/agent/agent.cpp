@@ -324,8 +324,9 @@ bool Agent::suitable(int r, int t) const {
 }
 
 std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep, const std::vector<int>& ranked) const {
-  // The slots with the run-time reqno (slots()); robots are checked by capability mask
-  // (staffable_now checks the whole team per decision).
+  // The slots with the run-time reqno (slots(), in the mission's order, so each has its mask in
+  // caps_.slots); robots are checked by capability mask (staffable_now checks the whole team
+  // per decision).
   struct Place {
     const std::vector<std::string>* caps;
     int count;
@@ -333,7 +334,8 @@ std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep,
   };
   const auto slots = this->slots(t);
   std::vector<Place> left;
-  for (const auto& s : slots) left.push_back({&s.capabilities, s.count, mask_of(s.capabilities)});
+  const auto& masks = caps_.slots[static_cast<std::size_t>(t)];
+  for (std::size_t k = 0; k < slots.size(); ++k) left.push_back({&slots[k].capabilities, slots[k].count, masks[k]});
   // Specific slots first, so that a versatile robot does not take a general place a less
   // capable one could have filled (greedy; exact matching is not worth it for a few slots).
   std::stable_sort(left.begin(), left.end(), [](const Place& a, const Place& b) { return a.caps->size() > b.caps->size(); });
@@ -419,14 +421,14 @@ bool Agent::defers_announce(int t) const {
     if (!(robots[r].id < id()) || !suitable(static_cast<int>(r), t)) continue;
     // Only to a robot whose cost, from where we believe it is, equals ours: the same-task
     // conflict rule would let the lower id win anyway, so no auction is lost by deferring.
-    const auto* spec = &setup_.team->robots[r];  // beliefs hold the team in its order
+    const auto& spec = setup_.team->robots[r];  // beliefs hold the team in its order
     const auto& n = beliefs_.news(static_cast<int>(r));
-    if (!spec || !n.known_position) continue;
+    if (!n.known_position) continue;
     const auto& tk = task(t);
     const auto ct = setup_.cost_functions.find(tk.type);
     const auto tt = setup_.task_types.find(tk.type);
     if (ct == setup_.cost_functions.end() || !ct->second) continue;
-    const CostQuery q{tk, *spec, Pose2{n.position, 0.0}, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
+    const CostQuery q{tk, spec, Pose2{n.position, 0.0}, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
     if (ct->second->cost(q) == cost_from(t, state_.pose)) return true;
   }
   return false;

@@ -25,9 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One instance, all policies: the conversion (PSPLIB → YAML → a validated run config, as
-// `demir import psplib` writes it) is done once for them; only `selection` differs.
-
 struct Outcome {
   std::string instance;
   std::string policy;
@@ -80,7 +77,9 @@ std::vector<fs::path> spread(const std::vector<fs::path>& all, std::size_t k) {
   return out;
 }
 
-// Each run's wall time includes an equal share of the instance's conversion.
+// One instance, all policies: the conversion (psplib::run_config(), the config `demir import
+// psplib` writes) is done once for them; only `selection` differs. Each run's wall time
+// includes an equal share of the conversion.
 std::vector<Outcome> run_instance(const fs::path& file, const std::vector<std::string>& policies,
                                   const demir::psplib::OptimumTable& optimum,
                                   demir::PluginLoader& loader, double time_step, std::uint64_t seed,

@@ -16,9 +16,11 @@ target_include_directories(demir PUBLIC
 target_link_libraries(demir
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE Boost::headers PkgConfig::ISAL spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-target_compile_definitions(demir PRIVATE BOOST_DLL_USE_STD_FS DEMIR_KERNEL_BUILDING
-  DEMIR_PLUGIN_BUILD_DIR="${DEMIR_PLUGIN_BUILD_DIR}"
-  DEMIR_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${DEMIR_PLUGIN_INSTALL_DIR}")
+target_compile_definitions(demir PRIVATE BOOST_DLL_USE_STD_FS DEMIR_KERNEL_BUILDING)
+# Only the loader needs the plugin folders: the build tree's path on every file's command line
+# made each build folder recompile the whole kernel.
+set_source_files_properties(src/plugin/loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "DEMIR_PLUGIN_BUILD_DIR=\"${DEMIR_PLUGIN_BUILD_DIR}\";DEMIR_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${DEMIR_PLUGIN_INSTALL_DIR}\"")
 demir_warnings(demir)
 
 if(kernel_protos)

@@ -133,6 +133,7 @@ class PatrolExecution final : public demir::TaskExecution {
 
 class Patrol final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Patrol(params); }
   explicit Patrol(const demir::Params& params) {
     params.allow({"tolerance", "speed"});
     tolerance_ = params.number("tolerance", 0.05, "m");
@@ -145,6 +146,7 @@ class Patrol final : public demir::TaskType {
     (void)read(task, scenario, true);
   }
   [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true}; }
 
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task,
                                                           const demir::WorldView& world) const override {

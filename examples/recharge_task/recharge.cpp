@@ -115,6 +115,7 @@ class RechargeExecution final : public demir::TaskExecution {
 
 class Recharge final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Recharge(params); }
   explicit Recharge(const demir::Params& params) {
     params.allow({"tolerance", "charge_time"});
     tolerance_ = params.number("tolerance", 0.05, "m");
@@ -127,6 +128,7 @@ class Recharge final : public demir::TaskType {
     (void)read(task, scenario, true);
   }
   [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task,
                                                           const demir::WorldView& world) const override {
     if (!world.spatial()) return std::nullopt;

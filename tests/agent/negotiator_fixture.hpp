@@ -19,6 +19,7 @@ class Instant final : public TaskType {
  public:
   void validate(const Task&, const Scenario&) const override {}
   [[nodiscard]] std::string default_cost_function() const override { return "flat"; }
+  [[nodiscard]] WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] std::unique_ptr<TaskExecution> start(const Task&, ExecutionContext&) const override {
     struct Exec final : TaskExecution {
       Progress step(ExecutionContext&) override { return {Progress::Status::running, 0.0, 0, "", true}; }

@@ -5,6 +5,7 @@ namespace {
 
 class ProbeCost final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params& params) { (void)ProbeCost(params); }
   explicit ProbeCost(const demir::Params& params) {
     params.allow({"scale"});
     scale_ = params.number("scale", 1.0, "s/m");

@@ -23,6 +23,7 @@ class ProbeExecution final : public demir::TaskExecution {
 
 class Probe final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Probe(params); }
   explicit Probe(const demir::Params& params) {
     params.allow({"require", "cost_function"});
     require_ = params.strings("require");
@@ -38,6 +39,7 @@ class Probe final : public demir::TaskType {
   }
   [[nodiscard]] std::vector<std::string> required_capabilities() const override { return require_; }
   [[nodiscard]] std::string default_cost_function() const override { return cost_; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task, demir::ExecutionContext&) const override {
     return std::make_unique<ProbeExecution>(task.relinfo.number("duration", 0.0, "s"));
   }

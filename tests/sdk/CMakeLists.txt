@@ -27,6 +27,8 @@ demir_add_plugin(contract_broken_cost SOURCES broken/broken_cost_function.cpp NO
 demir_add_plugin(contract_broken_restore SOURCES broken/broken_restore.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 demir_add_plugin(contract_broken_oversized_state SOURCES broken/broken_oversized_state.cpp NO_INSTALL
                  OUTPUT_DIRECTORY ${broken_dir})
+demir_add_plugin(contract_broken_params SOURCES broken/broken_params.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
+demir_add_plugin(contract_broken_world_needs SOURCES broken/broken_world_needs.cpp NO_INSTALL OUTPUT_DIRECTORY ${broken_dir})
 function(sdk_contract_must_catch suite plugin case)
   add_test(NAME sdk.contract_catches.${case}
     COMMAND ${suite} --plugin ${plugin} --plugin-dir ${broken_dir} --plugin-dir ${DEMIR_PLUGIN_BUILD_DIR} ${ARGN}
@@ -42,6 +44,9 @@ endforeach()
 # A restore() that says yes and takes up nothing, on a type that otherwise keeps the contract.
 sdk_contract_must_catch(demir_task_type_contract contract-broken-restore TaskTypeContract.RestoredStateContinuesToCompletion
                         --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_restore_fixture.yaml)
+# Needs space, declares it needs nothing: validation would let it run where it cannot succeed.
+sdk_contract_must_catch(demir_task_type_contract contract-broken-world-needs TaskTypeContract.AchievedInAWorldWithOnlyWhatItNeeds
+                        --fixture ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken_world_needs_fixture.yaml)
 # A state restore() takes up, but too long for a status message: no peer could resume from it.
 add_test(NAME sdk.contract_catches.OversizedSavedState
   COMMAND demir_task_type_contract --plugin contract-broken-oversized-state --plugin-dir ${broken_dir}
@@ -52,6 +57,9 @@ set_tests_properties(sdk.contract_catches.OversizedSavedState PROPERTIES LABELS 
 foreach(case IN ITEMS FiniteAndNonNegativeEverywhere NeverFallsFartherAway SameAnswerOnEveryRobot RefusesUnknownParameters)
   sdk_contract_must_catch(demir_cost_function_contract contract-broken-cost CostFunctionContract.${case})
 endforeach()
+# validate_params() weaker than the constructor: validate would pass what run refuses.
+sdk_contract_must_catch(demir_cost_function_contract contract-broken-params CostFunctionParams.ValidateParamsRefusesWhatCreationRefuses)
+sdk_contract_must_catch(demir_cost_function_contract contract-broken-cost CostFunctionParams.MisspeltKeyIsRefusedWithTheNearest)
 
 # Bad input to a suite is reported, with the place in the fixture, not a crash.
 add_test(NAME sdk.contract_malformed_fixture

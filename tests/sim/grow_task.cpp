@@ -30,6 +30,7 @@ class GrowExecution final : public demir::TaskExecution {
 
 class Grow final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Grow(params); }
   explicit Grow(const demir::Params& params) { params.allow({}); }
   void validate(const demir::Task& task, const demir::Scenario&) const override {
     task.relinfo.allow({"duration", "needs"});
@@ -37,6 +38,7 @@ class Grow final : public demir::TaskType {
     if (task.relinfo.required_integer("needs") < 1) task.relinfo.fail("needs", "must be >= 1");
   }
   [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] double estimated_duration(const demir::Task& task, const demir::WorldView&) const override {
     return task.relinfo.number("duration", 0.0, "s");
   }

@@ -53,6 +53,18 @@ class Checker {
     return made;
   }
 
+  // Only the plugin's check of its parameters: for plugins validation must not create.
+  void check_params(Kind kind, const std::string& id, const Params& params, const SourceLocation& where) {
+    if (!exists(kind, id, where)) return;
+    errs.attempt([&] {
+      try {
+        loader_.validate_params(kind, id, params);
+      } catch (const PluginError& e) {
+        throw InputError(where, e.what());
+      }
+    });
+  }
+
   std::vector<std::string> finish() {
     errs.throw_if_any();
     return skipped_;
@@ -68,9 +80,29 @@ class Checker {
 
 const SourceLocation& type_location(const Task& t) { return t.type_where.line > 0 ? t.type_where : t.where; }
 
+// "a, b and c".
+std::string listing(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out.empty() ? "nothing" : out;
+}
+
+// A task whose type needs what the world lacks could only fail, stall or be "achieved" falsely.
+void check_world_needs(const Task& task, const TaskType& type, const PluginChoice& world,
+                       const WorldFeatures& provides, Checker& check) {
+  const auto missing = missing_features(type.world_needs(), provides);
+  if (missing.empty()) return;
+  check.errs.add(InputError(type_location(task), "task '" + task.id + "': a '" + task.type + "' task needs " +
+                                                     listing(missing) + ", which world '" + world.id +
+                                                     "' does not provide (it provides " +
+                                                     listing(feature_names(provides)) + ")"));
+}
+
 // Task types and what hangs on them: their validate(), their cost functions, staffing with their
-// required capabilities. `config` is null for a mission checked on its own.
-void check_tasks(const Mission& mission, const RunConfig* config, Checker& check) {
+// required capabilities, what they need of the world. `config` is null for a mission checked on
+// its own; `world` is null when the world could not be made.
+void check_tasks(const Mission& mission, const RunConfig* config, const WorldModel* world, Checker& check) {
   std::map<std::string, std::shared_ptr<TaskType>> types;
   std::map<std::string, std::vector<std::string>> extra_caps;
   for (const Task& task : mission.tasks()) {
@@ -106,6 +138,7 @@ void check_tasks(const Mission& mission, const RunConfig* config, Checker& check
         throw InputError(task.where, "task type '" + task.type + "' failed to validate task '" + task.id + "': " + e.what());
       }
     });
+    if (world) check_world_needs(task, *tt, config->world, world->features(), check);
   }
   if (config) check.errs.attempt([&] { validate_staffing(mission, config->team, extra_caps); });
 }
@@ -114,17 +147,18 @@ void check_tasks(const Mission& mission, const RunConfig* config, Checker& check
 
 std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader& loader, MissingPlugin missing) {
   Checker check(loader, missing);
-  (void)check.make<WorldModel>(config.world.id, config.world.params, config.world.where);
-  // Only looked up: a transport may bind sockets when created, which validation must not do.
-  (void)check.exists(Kind::transport, config.transport.id, config.transport.where);
+  // Made, not only checked, for its features(); a world builds nothing before setup().
+  const auto world = check.make<WorldModel>(config.world.id, config.world.params, config.world.where);
+  // Not created: a transport may bind sockets when created, which validation must not do.
+  check.check_params(Kind::transport, config.transport.id, config.transport.params, config.transport.where);
   (void)check.make<TieBreakRule>(config.tie_break.id, config.tie_break.params, config.tie_break.where);
-  check_tasks(config.mission, &config, check);
+  check_tasks(config.mission, &config, world.get(), check);
   return check.finish();
 }
 
 std::vector<std::string> validate_plugins(const Mission& mission, PluginLoader& loader, MissingPlugin missing) {
   Checker check(loader, missing);
-  check_tasks(mission, nullptr, check);
+  check_tasks(mission, nullptr, nullptr, check);
   return check.finish();
 }
 

@@ -73,6 +73,10 @@ bool open_plugin(const fs::path& file, boost::dll::shared_library& lib, const In
     reason = std::string("plugin '") + info->id + "' has no factory";
     return false;
   }
+  if (info->validate_params == nullptr) {
+    reason = std::string("plugin '") + info->id + "' has no validate_params";
+    return false;
+  }
   return true;
 }
 
@@ -236,23 +240,43 @@ const PluginRecord& PluginLoader::find(const std::string& id) {
   throw PluginError(explain_missing("any", id, ids, path_, rejected_, ""));
 }
 
-std::shared_ptr<Plugin> PluginLoader::create(Kind kind, const std::string& id, const Params& params) {
-  const PluginRecord& rec = find(kind, id);
-  std::shared_ptr<Library> lib = libraries_.at(rec.file);
-  Plugin* made = nullptr;
+namespace {
+
+// Calls into a plugin: its input errors pass as they are (they say where and what); anything
+// else it throws becomes a PluginError naming the plugin and what it failed to do.
+template <class F>
+void guarded(Kind kind, const std::string& id, const fs::path& file, const char* failed_to, F&& f) {
+  const auto failure = [&](const std::string& why) {
+    return PluginError(std::string(plugin::to_string(kind)) + " plugin '" + id + "' (" + file.string() + ") failed to " +
+                       failed_to + ": " + why);
+  };
   try {
-    made = lib->info->create(params);
+    f();
   } catch (const InputError&) {
-    throw;  // bad parameters: already says where and what
+    throw;
   } catch (const InputErrors&) {
     throw;
   } catch (const std::exception& e) {
-    throw PluginError(std::string(plugin::to_string(kind)) + " plugin '" + id + "' (" + rec.file.string() +
-                      ") failed to start: " + e.what());
+    throw failure(e.what());
   } catch (...) {
-    throw PluginError(std::string(plugin::to_string(kind)) + " plugin '" + id + "' (" + rec.file.string() +
-                      ") failed to start: unknown exception");
+    throw failure("unknown exception");
   }
+}
+
+}  // namespace
+
+void PluginLoader::validate_params(Kind kind, const std::string& id, const Params& params) {
+  const PluginRecord& rec = find(kind, id);
+  const Info& info = *libraries_.at(rec.file)->info;
+  guarded(kind, id, rec.file, "check its parameters", [&] { info.validate_params(params); });
+}
+
+std::shared_ptr<Plugin> PluginLoader::create(Kind kind, const std::string& id, const Params& params) {
+  validate_params(kind, id, params);  // so that a run refuses exactly what validation refuses
+  const PluginRecord& rec = find(kind, id);
+  std::shared_ptr<Library> lib = libraries_.at(rec.file);
+  Plugin* made = nullptr;
+  guarded(kind, id, rec.file, "start", [&] { made = lib->info->create(params); });
   if (made == nullptr)
     throw PluginError(std::string(plugin::to_string(kind)) + " plugin '" + id + "' (" + rec.file.string() +
                       ") returned nothing from its factory");

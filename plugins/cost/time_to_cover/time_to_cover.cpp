@@ -16,6 +16,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 class TimeToCover final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params& params) { (void)TimeToCover(params); }
   explicit TimeToCover(const demir::Params& params) : travel_(params) {
     auto keys = demir::planning::TravelEstimator::keys();
     keys.insert(keys.end(), {"lane_width", "margin"});

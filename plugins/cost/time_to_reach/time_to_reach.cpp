@@ -15,6 +15,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 class TimeToReach final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params& params) { (void)TimeToReach(params); }
   explicit TimeToReach(const demir::Params& params) : travel_(params) { params.allow(demir::planning::TravelEstimator::keys()); }
 
   [[nodiscard]] double cost(const demir::CostQuery& q) const override {

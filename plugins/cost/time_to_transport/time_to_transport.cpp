@@ -14,6 +14,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 class TimeToTransport final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params& params) { (void)TimeToTransport(params); }
   explicit TimeToTransport(const demir::Params& params) : travel_(params) {
     auto keys = demir::planning::TravelEstimator::keys();
     keys.push_back("transport_speed");

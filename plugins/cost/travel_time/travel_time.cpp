@@ -26,6 +26,7 @@ bool can_do(const demir::CostQuery& q) {
 
 class TravelTime final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params& params) { (void)TravelTime(params); }
   explicit TravelTime(const demir::Params& params) {
     params.allow({"duration_weight"});
     duration_weight_ = params.number("duration_weight", 1.0, "");

@@ -131,6 +131,7 @@ class CleanExecution final : public demir::TaskExecution {
 
 class Clean final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Clean(params); }
   explicit Clean(const demir::Params& params) {
     params.allow({"stuck_time", "lane_width", "margin", "speed", "waypoint_tolerance"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
@@ -151,6 +152,7 @@ class Clean final : public demir::TaskType {
     if (r.has("lane_width") && !(r.number("lane_width", 0.0, "m") > 0.0)) r.fail("lane_width", "'lane_width': must be > 0 m");
   }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-cover"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     if (!w.spatial()) return std::nullopt;
     const auto lanes = lanes_of(task, w, 0);

@@ -177,6 +177,7 @@ class DeliverExecution final : public demir::TaskExecution {
 
 class Deliver final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Deliver(params); }
   explicit Deliver(const demir::Params& params) {
     params.allow({"stuck_time", "approach_gap", "grip_attempts", "search_radius", "search_candidates", "speed", "tolerance"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
@@ -205,6 +206,7 @@ class Deliver final : public demir::TaskType {
   }
   [[nodiscard]] std::vector<std::string> required_capabilities() const override { return {"gripper"}; }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-transport"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true, .gripper = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     return demir::planning::object_start(task.relinfo, "object", w);
   }

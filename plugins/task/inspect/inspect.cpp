@@ -96,6 +96,7 @@ class InspectExecution final : public demir::TaskExecution {
 
 class Inspect final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Inspect(params); }
   explicit Inspect(const demir::Params& params) {
     params.allow({"stuck_time", "tolerance"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
@@ -124,6 +125,8 @@ class Inspect final : public demir::TaskType {
   }
   [[nodiscard]] std::vector<std::string> required_capabilities() const override { return {"camera"}; }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-reach"; }
+  // The camera is the robots' capability (required_capabilities), not the world's detections.
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     if (!w.spatial()) return std::nullopt;
     return spot(task, w.scenario());

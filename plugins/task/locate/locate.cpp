@@ -91,6 +91,7 @@ class LocateExecution final : public demir::TaskExecution {
 
 class Locate final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Locate(params); }
   explicit Locate(const demir::Params& params) {
     params.allow({"stuck_time", "detect_range"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
@@ -103,6 +104,7 @@ class Locate final : public demir::TaskType {
     (void)demir::planning::read_object(task.relinfo, "object", scenario);
   }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-reach"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     if (!w.spatial()) return std::nullopt;
     const auto p = w.object_pose(task.relinfo.string("object", ""));

@@ -108,6 +108,7 @@ class PickupExecution final : public demir::TaskExecution {
 
 class Pickup final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Pickup(params); }
   explicit Pickup(const demir::Params& params) {
     params.allow({"stuck_time", "approach_gap", "grip_attempts", "search_radius", "search_candidates", "grip_time"});
     s_.stuck_time = params.number("stuck_time", 10.0, "s");
@@ -130,6 +131,7 @@ class Pickup final : public demir::TaskType {
   }
   [[nodiscard]] std::vector<std::string> required_capabilities() const override { return {"gripper"}; }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-reach"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true, .gripper = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     if (!w.spatial()) return std::nullopt;
     const auto p = w.object_pose(task.relinfo.string("object", ""));

@@ -179,6 +179,7 @@ class PushExecution final : public demir::TaskExecution {
 
 class Push final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Push(params); }
   explicit Push(const demir::Params& params) {
     params.allow({"stuck_time", "stall_time", "stall_distance", "tolerance", "speed", "lane_gap"});
     s_.stuck_time = params.number("stuck_time", 20.0, "s");
@@ -201,6 +202,8 @@ class Push final : public demir::TaskType {
     if (r.has("tolerance") && !(r.number("tolerance", 0.0, "m") > 0.0)) r.fail("tolerance", "'tolerance': must be > 0 m");
   }
   [[nodiscard]] std::string default_cost_function() const override { return "time-to-transport"; }
+  // Proximity: a robot without a camera follows the box it pushes by its front IR sensors.
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {.spatial = true, .proximity = true, .pushing = true}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task, const demir::WorldView& w) const override {
     return demir::planning::object_start(task.relinfo, "object", w);
   }

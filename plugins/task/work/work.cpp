@@ -105,6 +105,7 @@ class WorkExecution final : public demir::TaskExecution {
 
 class Work final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)Work(params); }
   explicit Work(const demir::Params& params) {
     params.allow({"tolerance", "heading_tolerance"});
     tolerance_ = params.number("tolerance", 0.02, "m");
@@ -130,6 +131,8 @@ class Work final : public demir::TaskType {
   }
 
   [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+  // Nothing: without space the location is ignored and the work takes its duration.
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
 
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task& task,
                                                           const demir::WorldView& world) const override {

@@ -9,6 +9,7 @@ namespace {
 
 class Gpr final : public demir::TieBreakRule {
  public:
+  static void validate_params(const demir::Params& params) { (void)Gpr(params); }
   explicit Gpr(const demir::Params& params) {
     params.allow({"cost_epsilon"});
     epsilon_ = params.number("cost_epsilon", 1e-9, "s");

@@ -15,6 +15,7 @@ namespace {
 
 class Ideal final : public demir::Transport {
  public:
+  static void validate_params(const demir::Params& params) { (void)Ideal(params); }
   explicit Ideal(const demir::Params& params) {
     params.allow({"loss", "latency", "duplicate"});
     radio_ = demir::comms::RadioParams::read(params);

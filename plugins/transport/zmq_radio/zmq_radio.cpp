@@ -43,6 +43,7 @@ std::string unique_inproc() {
 
 class ZmqRadio final : public demir::Transport {
  public:
+  static void validate_params(const demir::Params& params) { (void)ZmqRadio(params); }
   explicit ZmqRadio(const demir::Params& params) {
     params.allow({"range", "loss", "loss_at_range", "latency", "jitter", "bandwidth", "queue", "duplicate",
                   "max_payload", "endpoint", "mode", "timeout"});

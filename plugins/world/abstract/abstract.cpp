@@ -11,6 +11,7 @@ namespace {
 
 class Abstract final : public demir::WorldModel {
  public:
+  static void validate_params(const demir::Params& params) { (void)Abstract(params); }
   explicit Abstract(const demir::Params& params) { params.allow({}); }
 
   [[nodiscard]] Features features() const override {

@@ -24,6 +24,7 @@ constexpr double kGravity = 9.81;  // m/s², for the friction limits μ·m·g
 
 class Box2dWorld final : public demir::WorldModel {
  public:
+  static void validate_params(const demir::Params& params) { (void)Box2dWorld(params); }
   explicit Box2dWorld(const demir::Params& p) {
     std::vector<std::string> keys = RobotModel::keys();
     keys.insert(keys.end(), {"velocity_iterations", "position_iterations", "contact_friction", "placement_clearance"});

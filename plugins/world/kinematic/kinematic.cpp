@@ -33,6 +33,7 @@ struct Item {
 
 class Kinematic final : public demir::WorldModel {
  public:
+  static void validate_params(const demir::Params& params) { (void)Kinematic(params); }
   explicit Kinematic(const demir::Params& params) {
     params.allow({"max_angular_speed", "reach", "clearance"});
     max_angular_ = params.number("max_angular_speed", 20.0, "rad/s");

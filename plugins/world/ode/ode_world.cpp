@@ -45,6 +45,7 @@ void init_ode_once() {
 
 class OdeWorld final : public demir::WorldModel {
  public:
+  static void validate_params(const demir::Params& params) { (void)OdeWorld(params); }
   explicit OdeWorld(const demir::Params& p) {
     std::vector<std::string> keys = RobotModel::keys();
     keys.insert(keys.end(), {"iterations", "contact_friction", "erp", "cfm", "placement_clearance", "max_step"});
@@ -59,7 +60,6 @@ class OdeWorld final : public demir::WorldModel {
     clearance_ = p.number("placement_clearance", 0.02, "m");
     max_step_ = p.number("max_step", 0.02, "s");
     if (max_step_ <= 0) p.fail("max_step", "'max_step' must be > 0 s");
-    init_ode_once();
   }
   ~OdeWorld() override { destroy(); }
   OdeWorld(const OdeWorld&) = delete;
@@ -68,6 +68,7 @@ class OdeWorld final : public demir::WorldModel {
   [[nodiscard]] Features features() const override { return {true, true, true, true, true, true}; }
 
   void setup(const demir::Scenario& scenario, const demir::Team& team, std::uint64_t seed) override {
+    init_ode_once();  // here, not in the constructor: validate_params() constructs one and builds nothing
     destroy();
     time_ = 0.0;
     if (!(scenario.arena.x() > 0 && scenario.arena.y() > 0 && scenario.arena.allFinite()))

@@ -9,6 +9,7 @@
 #include <demir/interfaces/cost_function.hpp>
 #include <demir/interfaces/task_type.hpp>
 #include <demir/sdk/contract/coalition_run.hpp>
+#include <demir/sdk/contract/params_contract.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 #include <demir/sdk/contract/task_fixture.hpp>
 
@@ -25,6 +26,7 @@ class ProbeTaskType final : public demir::TaskType {
   ProbeTaskType(demir::Vec2 at, double duration) : at_(at), duration_(duration) {}
   void validate(const demir::Task&, const demir::Scenario&) const override {}
   [[nodiscard]] std::string default_cost_function() const override { return PluginUnderTest::get().id; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task&, const demir::WorldView& w) const override {
     return w.spatial() ? std::optional(at_) : std::nullopt;
   }
@@ -132,6 +134,8 @@ TEST_F(CostFunctionContract, RefusesUnknownParameters) {
     EXPECT_GT(e.where().line, 0) << e.what();
   }
 }
+
+DEMIR_PARAMS_CONTRACT_TESTS(CostFunctionParams, demir::plugin::Kind::cost_function)
 
 }  // namespace
 

@@ -9,8 +9,10 @@
 #include <demir/interfaces/task_type.hpp>
 #include <demir/protocol/codec.hpp>
 #include <demir/sdk/contract/coalition_run.hpp>
+#include <demir/sdk/contract/params_contract.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 #include <demir/sdk/contract/task_fixture.hpp>
+#include <demir/sdk/contract/world_with_only.hpp>
 
 #include <cmath>
 #include <functional>
@@ -166,6 +168,33 @@ TEST_F(TaskTypeContract, CoalitionAchievesTheValidTaskInTime) {
   RecordProperty("achieved_after_s", std::to_string(w.model->time()));
 }
 
+TEST_F(TaskTypeContract, FixtureWorldProvidesWhatTheTypeNeeds) {
+  const auto w = world();
+  const auto missing = demir::missing_features(type_->world_needs(), w.model->features());
+  for (const auto& m : missing)
+    ADD_FAILURE() << "world_needs() asks for " << m << ", which the fixture's world '" << fixture_.world
+                  << "' lacks: validation would refuse the valid task there";
+}
+
+TEST_F(TaskTypeContract, AchievedInAWorldWithOnlyWhatItNeeds) {
+  // What world_needs() leaves out is taken away (world_with_only.hpp): a type that needs more
+  // than it declares fails or stalls here, as it would in a world validation let it run in.
+  auto w = world();
+  const demir::WorldFeatures needs = type_->world_needs();
+  if (!demir::missing_features(needs, w.model->features()).empty())
+    GTEST_FAIL() << "the fixture's world lacks what the type needs (FixtureWorldProvidesWhatTheTypeNeeds)";
+  demir::contract::WorldWithOnly only(w.model, needs);
+  CoalitionRun run(*type_, fixture_.valid, only, fixture_.scenario, w.team, fixture_.time_step);
+  ASSERT_TRUE(run.started());
+  const auto status = run.run(fixture_.time_limit);
+  const auto names = demir::feature_names(needs);
+  std::string declared;
+  for (const auto& n : names) declared += (declared.empty() ? "" : ", ") + n;
+  EXPECT_EQ(status, Progress::Status::achieved)
+      << "with only what world_needs() declares (" << (declared.empty() ? "nothing" : declared) << "): "
+      << (status == Progress::Status::failed ? "failed: " + run.failure() : "still running: " + run.progress().front().detail);
+}
+
 TEST_F(TaskTypeContract, FailsWhenItsObjectIsRemoved) {
   std::vector<std::string> objects;
   collect_objects(fixture_.valid.relinfo.node(), fixture_.scenario, objects);
@@ -263,6 +292,8 @@ TEST_F(TaskTypeContract, RestoredStateContinuesToCompletion) {
   for (std::size_t m = 0; m < ok.size(); ++m) EXPECT_FALSE(ok[m]) << "member " << m << " accepted a malformed state";
   EXPECT_EQ(fresh.saved(), before) << "a refused restore() changed the execution";
 }
+
+DEMIR_PARAMS_CONTRACT_TESTS(TaskTypeParams, demir::plugin::Kind::task_type)
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Contract every tie-break rule must meet: every robot must resolve a conflict the same way,
 // so `wins` has to be a deterministic strict weak ordering over auction claims.
 #include <demir/interfaces/tie_break_rule.hpp>
+#include <demir/sdk/contract/params_contract.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 
 #include <random>
@@ -73,6 +74,8 @@ TEST_F(TieBreakContract, DistinctAuctionsAreAlwaysOrdered) {
         EXPECT_TRUE(rule_->wins(a, b) || rule_->wins(b, a));
       }
 }
+
+DEMIR_PARAMS_CONTRACT_TESTS(TieBreakParams, demir::plugin::Kind::tie_break_rule)
 
 }  // namespace
 

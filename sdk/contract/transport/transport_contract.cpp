@@ -4,6 +4,7 @@
 // plugin's own refusal as the reason.
 #include <demir/config/params.hpp>
 #include <demir/interfaces/transport.hpp>
+#include <demir/sdk/contract/params_contract.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 
 #include <map>
@@ -359,6 +360,8 @@ TEST_F(TransportContract, CleanShutdownWithMessagesInFlight) {
   transport_->close();  // twice is harmless
   transport_.reset();
 }
+
+DEMIR_PARAMS_CONTRACT_TESTS(TransportParams, demir::plugin::Kind::transport)
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 //
 //   demir_world_contract --plugin box2d [--plugin-dir DIR] [gtest options]
 #include <demir/interfaces/world_model.hpp>
+#include <demir/sdk/contract/params_contract.hpp>
 #include <demir/sdk/contract/plugin_under_test.hpp>
 
 #include <cmath>
@@ -30,6 +31,16 @@ demir::RobotSpec robot(const std::string& id, std::optional<Pose2> start, std::v
   r.start = start;
   r.capabilities = std::move(caps);
   return r;
+}
+
+// A 4 cm item, as the gripper takes them.
+demir::WorldObject small_item(const std::string& id, Pose2 pose) {
+  demir::WorldObject item;
+  item.id = id;
+  item.kind = "item";
+  item.size = {0.04, 0.04};
+  item.pose = pose;
+  return item;
 }
 
 // A macro, not a helper: GTEST_SKIP() only leaves the function it is written in.
@@ -167,15 +178,8 @@ TEST_F(WorldContract, GripperAttachesCarriesAndReleases) {
   DEMIR_NEED_SPATIAL();
   if (!features_.gripper) GTEST_SKIP() << "plugin has no gripper";
   demir::Scenario sc = arena();
-  demir::WorldObject item;
-  item.id = "cup";
-  item.kind = "item";
-  item.size = {0.04, 0.04};
-  item.pose = Pose2{{1.0 + kRadius + 0.02 + 0.01, 1.0}, 0.0};
-  demir::WorldObject far = item;
-  far.id = "far";
-  far.pose = Pose2{{3.0, 3.0}, 0.0};
-  sc.objects = {item, far};
+  const demir::WorldObject item = small_item("cup", Pose2{{1.0 + kRadius + 0.02 + 0.01, 1.0}, 0.0});
+  sc.objects = {item, small_item("far", Pose2{{3.0, 3.0}, 0.0})};
   demir::Team team{{robot("g", Pose2{{1.0, 1.0}, 0.0}, {"gripper"}), robot("n", Pose2{{1.0, 2.0}, 0.0})}};
   world_->setup(sc, team, 1);
 
@@ -212,6 +216,49 @@ TEST_F(WorldContract, GripperAttachesCarriesAndReleases) {
   run(*world_, 1.0);
   EXPECT_LT(demir::distance(world_->object_pose("cup")->position, dropped), 0.01) << "the item followed after release";
   EXPECT_GT(demir::distance(world_->robot("g").pose.position, dropped), gap + 0.03);
+}
+
+TEST_F(WorldContract, CameraSeesAnObjectAhead) {
+  DEMIR_NEED_SPATIAL();
+  if (!features_.camera) GTEST_SKIP() << "plugin has no camera";
+  demir::Scenario sc = arena();
+  sc.objects = {small_item("mug", Pose2{{1.5, 2.5}, 0.0})};
+  demir::Team team{{robot("eye", Pose2{{1.0, 2.5}, 0.0}, {"camera"}), robot("blind", Pose2{{1.0, 2.3}, 0.0})}};
+  world_->setup(sc, team, 1);
+  world_->step(kDt);
+  const auto seen = world_->robot("eye").seen;
+  ASSERT_EQ(seen.size(), 1u) << "the item 0.5 m straight ahead is not seen";
+  EXPECT_EQ(seen[0].object, "mug");
+  EXPECT_LT(demir::distance(seen[0].pose.position, {1.5, 2.5}), 0.01);
+  EXPECT_TRUE(world_->robot("blind").seen.empty()) << "a robot without the camera capability saw";
+}
+
+// What a world does not claim it must not do either: validation lets a task type run wherever
+// the features it declares are claimed, so a claim left out must mean the feature is absent.
+TEST_F(WorldContract, UnclaimedFeaturesAreAbsent) {
+  if (features_.spatial && features_.gripper && features_.camera && features_.proximity)
+    GTEST_SKIP() << "plugin claims space, gripper, camera and proximity";
+  demir::Scenario sc = arena();
+  sc.objects = {small_item("cup", Pose2{{1.0 + kRadius + 0.03, 1.0}, 0.0})};  // within any gripper's reach, in view
+  demir::Team team{{robot("r", Pose2{{1.0, 1.0}, 0.0}, {"gripper", "camera"})}};
+  world_->setup(sc, team, 1);
+  RobotCommand grip;
+  grip.grip = RobotCommand::Grip::grip;
+  grip.grip_object = "cup";
+  world_->command("r", grip);
+  world_->step(kDt);
+  const auto s = world_->robot("r");
+  EXPECT_TRUE(features_.gripper || s.held.empty()) << "gripped without claiming a gripper";
+  EXPECT_TRUE(features_.camera || s.seen.empty()) << "saw an object without claiming a camera";
+  EXPECT_TRUE(features_.proximity || s.proximity.empty()) << "has IR readings without claiming proximity sensors";
+  if (!features_.spatial) {
+    const Pose2 before = world_->robot("r").pose;
+    world_->command("r", drive(0.05, 0.5));
+    run(*world_, 2.0);
+    const Pose2 after = world_->robot("r").pose;
+    EXPECT_EQ(after.position, before.position) << "a robot moved in a world that claims no space";
+    EXPECT_EQ(after.heading, before.heading) << "a robot turned in a world that claims no space";
+  }
 }
 
 class HeavyBox : public WorldContract {
@@ -389,6 +436,8 @@ TEST_F(WorldContract, OverfullArenaIsAnInputError) {
   for (int i = 0; i < 50; ++i) team.robots.push_back(robot("r" + std::to_string(i), std::nullopt));
   EXPECT_THROW(world_->setup(sc, team, 1), demir::InputError);
 }
+
+DEMIR_PARAMS_CONTRACT_TESTS(WorldParams, demir::plugin::Kind::world_model)
 
 }  // namespace
 

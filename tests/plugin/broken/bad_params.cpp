@@ -4,6 +4,7 @@
 namespace {
 class Strict final : public demir::TieBreakRule {
  public:
+  static void validate_params(const demir::Params& params) { (void)Strict(params); }
   explicit Strict(const demir::Params& p) {
     p.allow({"threshold"});
     threshold_ = p.required_number("threshold", "s");

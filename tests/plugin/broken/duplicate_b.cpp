@@ -4,6 +4,7 @@
 namespace {
 class Second final : public demir::TieBreakRule {
  public:
+  static void validate_params(const demir::Params&) {}  // reads no parameters
   explicit Second(const demir::Params&) {}
   bool wins(const demir::AuctionClaim& a, const demir::AuctionClaim& b) const override { return a.cost < b.cost; }
 };

@@ -4,6 +4,7 @@
 namespace {
 class Zero final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params&) {}  // reads no parameters
   explicit Zero(const demir::Params&) {}
   double cost(const demir::CostQuery&) const override { return 0.0; }
 };

@@ -6,6 +6,7 @@
 namespace {
 class Throwing final : public demir::TieBreakRule {
  public:
+  static void validate_params(const demir::Params&) {}  // its factory throws, not its check
   explicit Throwing(const demir::Params&) { throw std::runtime_error("cannot open /dev/robot0"); }
   bool wins(const demir::AuctionClaim&, const demir::AuctionClaim&) const override { return false; }
 };

@@ -9,6 +9,7 @@ namespace {
 
 class BrokenCost final : public demir::CostFunction {
  public:
+  static void validate_params(const demir::Params&) {}  // accepts any parameter
   explicit BrokenCost(const demir::Params&) {}
   [[nodiscard]] double cost(const demir::CostQuery& q) const override {
     const demir::Vec2 at = q.type ? q.type->start_location(q.task, q.world).value_or(demir::Vec2::Zero()) : demir::Vec2::Zero();

@@ -38,9 +38,11 @@ class Count final : public demir::TaskExecution {
 
 class OversizedState final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params& params) { (void)OversizedState(params); }
   explicit OversizedState(const demir::Params& params) { params.allow({}); }
   void validate(const demir::Task& task, const demir::Scenario&) const override { task.relinfo.allow({}); }
   [[nodiscard]] std::string default_cost_function() const override { return "travel-time"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task&, demir::ExecutionContext&) const override {
     return std::make_unique<Count>();
   }

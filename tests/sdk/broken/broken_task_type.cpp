@@ -19,9 +19,11 @@ class Forever final : public demir::TaskExecution {
 
 class BrokenTaskType final : public demir::TaskType {
  public:
+  static void validate_params(const demir::Params&) {}  // accepts any parameter
   explicit BrokenTaskType(const demir::Params&) {}
   void validate(const demir::Task&, const demir::Scenario&) const override {}
   [[nodiscard]] std::string default_cost_function() const override { return "contract-broken-cost"; }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override { return {}; }
   [[nodiscard]] std::optional<demir::Vec2> start_location(const demir::Task&, const demir::WorldView&) const override {
     return demir::Vec2(1.0, 1.0);
   }

@@ -89,6 +89,10 @@ class DEMIR_API TaskType : public Plugin {
   virtual void validate(const Task& task, const Scenario& scenario) const = 0;
   // Capabilities every robot executing the task must have, on top of its slots (e.g. gripper).
   [[nodiscard]] virtual std::vector<std::string> required_capabilities() const { return {}; }
+  // What the world must provide for a task of this type to mean anything (space, a gripper,
+  // movable objects...): validation refuses its tasks in a world without it. The contract suite
+  // runs the valid task in a world that provides only this.
+  [[nodiscard]] virtual WorldFeatures world_needs() const = 0;
   // Id of the cost-function plugin used unless the run config overrides it.
   [[nodiscard]] virtual std::string default_cost_function() const = 0;
   // Where the coalition gathers before it begins (nullopt: anywhere).

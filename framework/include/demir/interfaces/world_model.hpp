@@ -5,6 +5,7 @@
 // which is also exactly what crosses the network in distributed mode.
 // Units: metres, seconds, radians, kilograms.
 #include <demir/core/geometry.hpp>
+#include <demir/interfaces/world_features.hpp>
 #include <demir/mission/scenario.hpp>
 #include <demir/mission/team.hpp>
 #include <demir/plugin/plugin.hpp>
@@ -48,15 +49,9 @@ class DEMIR_API WorldModel : public Plugin {
   static constexpr plugin::Kind kind = plugin::Kind::world_model;
   ~WorldModel() override;
 
-  // What this world can do; a contract test skips what a world lacks.
-  struct Features {
-    bool spatial{true};     // robots have positions and travel takes time
-    bool collisions{false};
-    bool proximity{false};  // IR sensors
-    bool gripper{false};
-    bool camera{false};
-    bool pushing{false};    // boxes move by contact, with friction
-  };
+  // What this world can do: validation refuses a task whose type needs more (world_features.hpp);
+  // the world contract checks that each claimed feature works and that an unclaimed one is absent.
+  using Features = WorldFeatures;
   [[nodiscard]] virtual Features features() const = 0;
 
   // Builds the world. Robots and objects without a pose are placed from `seed`, without overlap.

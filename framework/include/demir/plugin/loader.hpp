@@ -48,7 +48,12 @@ class DEMIR_API PluginLoader {
   // Any kind; throws PluginError when absent.
   const PluginRecord& find(const std::string& id);
 
-  // Creates the plugin; the library stays loaded while the returned object lives.
+  // The plugin's own check of a parameter block, building nothing (what `demir validate` runs):
+  // throws the InputError the plugin refuses `params` with.
+  void validate_params(plugin::Kind kind, const std::string& id, const Params& params);
+
+  // Creates the plugin, after validate_params(); the library stays loaded while the returned
+  // object lives.
   std::shared_ptr<Plugin> create(plugin::Kind kind, const std::string& id, const Params& params);
 
   // Typed creation: T is a kernel interface with `static constexpr plugin::Kind kind`.

@@ -28,7 +28,8 @@ inline namespace v1 {
 // 2: TaskExecution::restore(), ExecutionContext::capacity(), Progress::capacity_delta.
 // 3: Envelope::payload is a shared Payload; Mission's id index is an IdIndex.
 // 4: TransportEnvironment::placement(). 5: Transport::receive_view().
-inline constexpr std::uint32_t kAbiVersion = 5;
+// 6: Info::validate_params; TaskType::world_needs() and WorldFeatures.
+inline constexpr std::uint32_t kAbiVersion = 6;
 
 enum class Kind : std::uint32_t {
   task_type = 1,
@@ -41,6 +42,10 @@ DEMIR_API const char* to_string(Kind kind);
 DEMIR_API bool parse_kind(const std::string& name, Kind& out);
 
 using Factory = Plugin* (*)(const Params& params);
+// Checks a parameter block as the factory would, building nothing (no engine, socket or world):
+// what `demir validate` calls, and the loader before every factory call. Throws
+// demir::InputError at the offending key.
+using ParamsCheck = void (*)(const Params& params);
 
 struct Info {
   std::uint32_t abi_version;  // kAbiVersion the plugin was built with; must stay first
@@ -52,6 +57,7 @@ struct Info {
   const char* example_yaml;    // a YAML block with every parameter, its unit and its default
   const char* demir_version;   // version of the SDK it was built against
   Factory create;              // may throw demir::InputError for bad parameters
+  ParamsCheck validate_params;  // the class's static validate_params()
 };
 
 inline constexpr const char* kInfoSymbol = "demir_plugin_info";

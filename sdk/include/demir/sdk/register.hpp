@@ -4,9 +4,12 @@
 //   class Gpr final : public demir::TieBreakRule { public: explicit Gpr(const demir::Params&); ... };
 //   DEMIR_REGISTER_TIE_BREAK_RULE(Gpr, "gpr", "1.0.0", "Greatest Resource Requirement", R"(tie_break: gpr)")
 //
-// A library holds one plugin. The class must derive from the kind's interface and be
-// constructible from `const demir::Params&` (the plugin's YAML block); it may throw
-// demir::InputError from its constructor for bad parameters.
+// A library holds one plugin. The class must derive from the kind's interface, be constructible
+// from `const demir::Params&` (the plugin's YAML block), and have a
+// `static void validate_params(const demir::Params&)` that refuses, with demir::InputError at the
+// key, every block the constructor would refuse, while building nothing: `demir validate` calls
+// it, and the loader calls it before the constructor. A class whose constructor only reads its
+// parameters may check them by constructing one: `{ (void)Gpr(params); }`.
 #ifndef BOOST_DLL_USE_STD_FS
 #define BOOST_DLL_USE_STD_FS
 #endif
@@ -29,14 +32,19 @@
                 "demir: " #Class " must derive publicly from " #Interface " to be registered as one"); \
   static_assert(std::is_constructible_v<Class, const ::demir::Params&>,                              \
                 "demir: " #Class " needs a constructor taking (const demir::Params&)");              \
+  static_assert(requires(const ::demir::Params& p) { Class::validate_params(p); },                   \
+                "demir: " #Class " needs a static void validate_params(const demir::Params&) that "  \
+                "refuses what its constructor refuses, building nothing (see docs/sdk.md)");          \
   namespace {                                                                                        \
   ::demir::Plugin* demir_plugin_create(const ::demir::Params& params) {                             \
     Interface* made = new Class(params);                                                             \
     return made;                                                                                     \
   }                                                                                                  \
+  void demir_plugin_validate_params(const ::demir::Params& params) { Class::validate_params(params); } \
   const ::demir::plugin::Info demir_plugin_info_value{                                               \
       ::demir::plugin::kAbiVersion, sizeof(::demir::plugin::Info), Interface::kind, ID, VERSION,     \
-      DESCRIPTION, EXAMPLE_YAML, DEMIR_VERSION_STRING, &demir_plugin_create};                        \
+      DESCRIPTION, EXAMPLE_YAML, DEMIR_VERSION_STRING, &demir_plugin_create,                         \
+      &demir_plugin_validate_params};                                                                \
   const ::demir::plugin::Info* demir_plugin_info_get() { return &demir_plugin_info_value; }          \
   }                                                                                                  \
   BOOST_DLL_ALIAS(demir_plugin_info_get, demir_plugin_info)

@@ -1,0 +1,7 @@
+# a negative duplication probability (ideal)
+mission:
+  arena: {size: [3, 3]}
+  tasks: [{id: job, type: work, relinfo: {duration: 1, location: [1, 1]}}]
+team: [{id: r1}]
+world: kinematic
+transport: {id: ideal, params: {duplicate: -0.5}}

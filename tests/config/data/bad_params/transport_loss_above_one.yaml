@@ -1,0 +1,7 @@
+# a loss probability above 1 (zmq_radio)
+mission:
+  arena: {size: [3, 3]}
+  tasks: [{id: job, type: work, relinfo: {duration: 1, location: [1, 1]}}]
+team: [{id: r1}]
+world: kinematic
+transport: {id: zmq_radio, params: {loss: 1.5}}

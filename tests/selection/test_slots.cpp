@@ -47,8 +47,8 @@ TEST_F(TwoSlots, MatchingExistsAndCriticalityIsTheTightestSlotSelfFits) {
   EXPECT_EQ(sel0.other_suitable_robots(0), 1);
 }
 
-TEST_F(TwoSlots, ReqnoChangeGoesToTheFirstSlot) {
-  // reqno 2 -> 3: the first slot ({a}) now needs two robots; r0, r1, r2 all have a, r0 the b.
+TEST_F(TwoSlots, ReqnoChangeGoesToTheMostGeneralSlot) {
+  // reqno 2 -> 3: the most general slot ({a}) now needs two robots; r0, r1, r2 all have a, r0 the b.
   auto s = snapshot(m, {robot("r0", {"a", "b"}), robot("r1", {"a"}), robot("r2", {"a"})}, 1, costs);
   DptssSelector sel;
   sel.rebuild(s);
@@ -60,7 +60,7 @@ TEST_F(TwoSlots, ReqnoChangeGoesToTheFirstSlot) {
   s.tasks[0].reqno = 4;  // {a} x 3 and {a, b} x 1 need four robots: only three exist
   sel.on_reqno_changed(s, 0);
   EXPECT_FALSE(sel.executable(0));
-  s.tasks[0].reqno = 1;  // a decrease drains the first slot: only {a, b} x 1 is left, r1 cannot
+  s.tasks[0].reqno = 1;  // a decrease drains the most general slot: only {a, b} x 1 is left, r1 cannot
   sel.on_reqno_changed(s, 0);
   EXPECT_FALSE(sel.suitable(0));
 }

@@ -1,6 +1,8 @@
 // The agent's tick, message dispatch and cost helpers. Negotiation is in negotiator.cpp, the
 // precaution routines in precaution.cpp; docs/allocation.md explains the rules.
 #include <demir/agent/agent.hpp>
+#include <demir/staffing/reqno_rule.hpp>
+#include <demir/staffing/staffing.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -282,16 +284,7 @@ double Agent::my_cost(int t) const {
 }
 
 std::vector<Slot> Agent::slots(int t) const {
-  auto s = task(t).slots;
-  const int extra = beliefs_.task(t).reqno - task(t).reqno();
-  if (extra > 0 && !s.empty()) {
-    // Extra robots go to the most general slot: whoever can fill it can fill the new places.
-    auto general = std::min_element(s.begin(), s.end(), [](const Slot& a, const Slot& b) {
-      return a.capabilities.size() < b.capabilities.size();
-    });
-    general->count += extra;
-  }
-  return s;
+  return staffing::slots_for_reqno(task(t).slots, beliefs_.task(t).reqno);
 }
 
 bool Agent::fits(const std::vector<std::string>& caps, const std::vector<std::string>& slot_caps, int t) const {
@@ -325,37 +318,27 @@ bool Agent::suitable(int r, int t) const {
 
 std::optional<std::vector<int>> Agent::fill(int t, const std::vector<int>& keep, const std::vector<int>& ranked) const {
   // The slots with the run-time reqno (slots(), in the mission's order, so each has its mask in
-  // caps_.slots); robots are checked by capability mask (staffable_now checks the whole team
-  // per decision).
-  struct Place {
-    const std::vector<std::string>* caps;
-    int count;
-    std::uint64_t mask;
-  };
+  // caps_.slots); the staffing module matches robots to them.
   const auto slots = this->slots(t);
-  std::vector<Place> left;
   const auto& masks = caps_.slots[static_cast<std::size_t>(t)];
-  for (std::size_t k = 0; k < slots.size(); ++k) left.push_back({&slots[k].capabilities, slots[k].count, masks[k]});
-  // Specific slots first, so that a versatile robot does not take a general place a less
-  // capable one could have filled (greedy; exact matching is not worth it for a few slots).
-  std::stable_sort(left.begin(), left.end(), [](const Place& a, const Place& b) { return a.caps->size() > b.caps->size(); });
-  auto place = [&](int r) {
-    if (r < 0) return false;
-    for (auto& s : left)
-      if (s.count > 0 && fits(r, *s.caps, s.mask, t)) {
-        --s.count;
-        return true;
-      }
-    return false;
+  std::vector<int> counts;
+  for (const auto& s : slots) counts.push_back(s.count);
+  auto rows = [&](const std::vector<int>& robots) {
+    std::vector<staffing::SlotRow> out;
+    out.reserve(robots.size());
+    for (const int r : robots) {
+      staffing::SlotRow row = 0;
+      for (std::size_t k = 0; r >= 0 && k < slots.size(); ++k)
+        if (fits(r, slots[k].capabilities, masks[k], t)) row |= staffing::slot_bit(k);
+      out.push_back(row);
+    }
+    return out;
   };
+  const auto taken = staffing::choose(counts, rows(keep), rows(ranked));
+  if (!taken) return std::nullopt;
   std::vector<int> chosen;
-  auto full = [&] { return std::all_of(left.begin(), left.end(), [](const Place& s) { return s.count <= 0; }); };
-  for (const int k : keep) place(k);  // kept members hold their places (even an extra one)
-  for (const int c : ranked) {
-    if (full()) break;
-    if (place(c)) chosen.push_back(c);
-  }
-  if (!full()) return std::nullopt;
+  chosen.reserve(taken->size());
+  for (const std::size_t i : *taken) chosen.push_back(ranked[i]);
   return chosen;
 }
 

@@ -3,9 +3,9 @@
 #include "error_list.hpp"
 
 #include <demir/config/run_config.hpp>
+#include <demir/staffing/staffing.hpp>
 
 #include <algorithm>
-#include <functional>
 #include <sstream>
 
 namespace demir {
@@ -32,29 +32,6 @@ std::string number(double x) {
   std::ostringstream ss;
   ss << x;
   return ss.str();
-}
-
-// Kuhn's augmenting paths: how many slot places can be given distinct robots. Tasks have a
-// handful of places and teams tens of robots, so the simple algorithm is plenty.
-std::size_t max_assignment(const std::vector<std::vector<int>>& can_fill, std::size_t robots) {
-  std::vector<int> owner(robots, -1);
-  std::size_t matched = 0;
-  for (std::size_t place = 0; place < can_fill.size(); ++place) {
-    std::vector<char> seen(robots, 0);
-    std::function<bool(std::size_t)> augment = [&](std::size_t p) {
-      for (int r : can_fill[p]) {
-        if (seen[r]) continue;
-        seen[r] = 1;
-        if (owner[r] < 0 || augment(static_cast<std::size_t>(owner[r]))) {
-          owner[r] = static_cast<int>(p);
-          return true;
-        }
-      }
-      return false;
-    };
-    if (augment(place)) ++matched;
-  }
-  return matched;
 }
 
 // For a capability nobody has, the likely misspelling among the team's own capabilities.
@@ -89,7 +66,13 @@ void validate_staffing(const Mission& mission, const Team& team,
     std::vector<std::string> extra;
     if (const auto it = extra_caps.find(task.type); it != extra_caps.end()) extra = it->second;
     std::sort(extra.begin(), extra.end());
-    std::vector<std::vector<int>> places;  // one per robot the task needs: who can take it
+    if (task.slots.size() > staffing::kMaxSlots) {
+      errs.add(InputError(task.where, "task '" + task.id + "' has " + std::to_string(task.slots.size()) +
+                                          " slots; at most " + std::to_string(staffing::kMaxSlots) + " are supported"));
+      continue;
+    }
+    std::vector<staffing::SlotRow> rows(team.robots.size(), 0);  // per robot: the slots it can fill
+    std::vector<int> counts;
     bool slots_ok = true;
     for (std::size_t si = 0; si < task.slots.size(); ++si) {
       const Slot& slot = task.slots[si];
@@ -97,14 +80,13 @@ void validate_staffing(const Mission& mission, const Team& team,
       std::set_union(slot.capabilities.begin(), slot.capabilities.end(), extra.begin(), extra.end(),
                      std::back_inserter(need));
       std::vector<const RobotSpec*> capable, able;
-      std::vector<int> fill;
       for (std::size_t r = 0; r < team.robots.size(); ++r) {
         const RobotSpec& robot = team.robots[r];
         if (!robot.has_all(need)) continue;
         capable.push_back(&robot);
         if (robot.capacity < task.reqcs) continue;
         able.push_back(&robot);
-        fill.push_back(static_cast<int>(r));
+        rows[r] |= staffing::slot_bit(si);
       }
       const std::size_t count = static_cast<std::size_t>(slot.count);
       const std::string slot_name = task.slots.size() > 1 ? " slot " + std::to_string(si + 1) : "";
@@ -126,12 +108,13 @@ void validate_staffing(const Mission& mission, const Team& team,
                                             (able.empty() ? "" : " (" + robots_text(able) + ")")));
         slots_ok = false;
       }
-      for (std::size_t k = 0; k < count; ++k) places.push_back(fill);
+      counts.push_back(slot.count);
     }
     if (!slots_ok || task.slots.size() < 2) continue;
-    const std::size_t matched = max_assignment(places, team.robots.size());
-    if (matched < places.size())
-      errs.add(InputError(task.where, "task '" + task.id + "' needs " + std::to_string(places.size()) +
+    const int places = task.reqno();
+    const int matched = staffing::max_filled(counts, rows);
+    if (matched < places)
+      errs.add(InputError(task.where, "task '" + task.id + "' needs " + std::to_string(places) +
                                           " robots in its slots together, but only " + std::to_string(matched) +
                                           " distinct robots of the team can fill them (a robot fills at most one slot)"));
   }

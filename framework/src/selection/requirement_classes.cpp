@@ -1,21 +1,12 @@
 #include "requirement_classes.hpp"
 
+#include <demir/staffing/reqno_rule.hpp>
+#include <demir/staffing/staffing.hpp>
+
 #include <algorithm>
 #include <map>
 
 namespace demir::selection::detail {
-
-std::vector<int> counts_for(const Requirement& r, int reqno) {
-  std::vector<int> c = r.counts;
-  int delta = reqno - r.reqno;
-  if (delta > 0 && !c.empty()) c.front() += delta;
-  for (std::size_t k = 0; delta < 0 && k < c.size(); ++k) {
-    const int take = std::min(c[k], -delta);
-    c[k] -= take;
-    delta += take;
-  }
-  return c;
-}
 
 namespace {
 
@@ -23,48 +14,19 @@ bool fits(const std::vector<int>& have, const std::vector<int>& need) {
   return std::includes(have.begin(), have.end(), need.begin(), need.end());
 }
 
-// Max flow source -> profile (alive) -> slot (count) -> sink on a graph of a few dozen nodes:
-// a robot fills at most one slot, so the slots can be staffed iff the flow equals reqno.
-// Every agent computes every class at start-up: flat arrays, allocated once per call.
-int max_matching(const std::vector<int>& supply, const std::vector<int>& demand, const std::vector<char>& fit) {
-  const std::size_t P = supply.size(), S = demand.size();
-  const std::size_t N = P + S + 2, src = P + S, dst = P + S + 1;
-  std::vector<int> cap(N * N, 0);
-  auto c = [&](std::size_t u, std::size_t v) -> int& { return cap[u * N + v]; };
-  for (std::size_t p = 0; p < P; ++p) c(src, p) = supply[p];
-  for (std::size_t s = 0; s < S; ++s) c(P + s, dst) = demand[s];
-  for (std::size_t p = 0; p < P; ++p)
-    for (std::size_t s = 0; s < S; ++s)
-      if (fit[p * S + s]) c(p, P + s) = supply[p];
-  int flow = 0;
-  std::vector<std::size_t> parent(N), queue(N);
-  for (;;) {
-    std::fill(parent.begin(), parent.end(), N);
-    parent[src] = src;
-    std::size_t head = 0, tail = 0;
-    queue[tail++] = src;
-    while (head < tail && parent[dst] == N) {
-      const std::size_t u = queue[head++];
-      for (std::size_t v = 0; v < N; ++v)
-        if (parent[v] == N && c(u, v) > 0) parent[v] = u, queue[tail++] = v;
-    }
-    if (parent[dst] == N) return flow;
-    int push = c(parent[dst], dst);
-    for (std::size_t v = dst; v != src; v = parent[v]) push = std::min(push, c(parent[v], v));
-    for (std::size_t v = dst; v != src; v = parent[v]) {
-      c(parent[v], v) -= push;
-      c(v, parent[v]) += push;
-    }
-    flow += push;
-  }
-}
-
 }  // namespace
+
+std::vector<int> counts_for(const Requirement& r, int reqno) {
+  std::vector<std::size_t> generality;
+  for (const auto& caps : r.slot_caps) generality.push_back(caps.size());
+  return staffing::counts_for_reqno(r.counts, generality, reqno);
+}
 
 ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
   const std::vector<int> counts = counts_for(r, reqno);
   const std::size_t S = counts.size(), P = profiles_.size();
   std::vector<char> fit(P * S, 0);  // fit[p * S + k]: profile p can fill slot k
+  std::vector<staffing::SlotRow> rows(P, 0);
   std::vector<int> supply(P);
   ClassInfo info;
   for (std::size_t p = 0; p < P; ++p) {
@@ -72,7 +34,10 @@ ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
     bool any = false;
     // A slot whose count dropped to 0 has no place to fill: nobody fits it.
     for (std::size_t k = 0; k < S; ++k)
-      any |= (fit[p * S + k] = counts[k] > 0 && fits(profiles_[p].caps, r.slot_caps[k])) != 0;
+      if ((fit[p * S + k] = counts[k] > 0 && fits(profiles_[p].caps, r.slot_caps[k])) != 0) {
+        any = true;
+        rows[p] |= staffing::slot_bit(k);
+      }
     if (any) info.others += profiles_[p].alive;
   }
   const auto self = static_cast<std::size_t>(self_profile_);
@@ -87,7 +52,7 @@ ClassInfo RequirementClasses::compute(const Requirement& r, int reqno) const {
   if (info.suitable) --info.others;
   int need = 0;
   for (int c : counts) need += c;
-  info.executable = reqno <= need && max_matching(supply, counts, fit) >= need;
+  info.executable = reqno <= need && staffing::max_filled(counts, rows, supply) >= need;
   return info;
 }
 

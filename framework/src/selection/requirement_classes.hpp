@@ -22,8 +22,7 @@ struct ClassInfo {
   friend bool operator==(const ClassInfo&, const ClassInfo&) = default;
 };
 
-// Slot counts for a task whose reqno changed at run time: an increase goes to the first slot,
-// a decrease drains the slots in declaration order (docs/dptss.md, "reqno at run time").
+// Slot counts for a task whose reqno changed at run time (staffing::counts_for_reqno).
 std::vector<int> counts_for(const Requirement& r, int reqno);
 
 class RequirementClasses {

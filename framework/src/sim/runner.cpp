@@ -4,6 +4,8 @@
 #include <demir/core/id_index.hpp>
 #include <demir/sim/agent_setup.hpp>
 #include <demir/protocol/codec.hpp>
+#include <demir/staffing/reqno_rule.hpp>
+#include <demir/staffing/staffing.hpp>
 
 #include "decode_cache.hpp"
 
@@ -69,19 +71,18 @@ double percentile(std::vector<double> v, double p) {
 bool staffable(const Task& t, int reqno, const TaskType& type, const Team& team, const std::set<std::string>& dead) {
   auto req = type.required_capabilities();
   std::sort(req.begin(), req.end());
-  auto slots = t.slots;
-  if (reqno > t.reqno() && !slots.empty()) slots.front().count += reqno - t.reqno();
-  std::stable_sort(slots.begin(), slots.end(),
-                   [](const Slot& a, const Slot& b) { return a.capabilities.size() > b.capabilities.size(); });
-  std::set<std::string> used;
-  for (auto& s : slots)
-    for (const auto& r : team.robots) {
-      if (s.count <= 0) break;
-      if (dead.count(r.id) || used.count(r.id) || !r.has_all(s.capabilities) || !r.has_all(req)) continue;
-      used.insert(r.id);
-      --s.count;
-    }
-  return std::all_of(slots.begin(), slots.end(), [](const Slot& s) { return s.count <= 0; });
+  const auto slots = staffing::slots_for_reqno(t.slots, reqno);
+  std::vector<int> counts;
+  for (const auto& s : slots) counts.push_back(s.count);
+  std::vector<staffing::SlotRow> alive;
+  for (const auto& r : team.robots) {
+    if (dead.count(r.id) || !r.has_all(req)) continue;
+    staffing::SlotRow row = 0;
+    for (std::size_t k = 0; k < slots.size(); ++k)
+      if (r.has_all(slots[k].capabilities)) row |= staffing::slot_bit(k);
+    alive.push_back(row);
+  }
+  return staffing::can_fill(counts, alive);
 }
 
 }  // namespace

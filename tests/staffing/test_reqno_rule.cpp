@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <random>
 
@@ -38,13 +39,18 @@ TEST(ReqnoRule, CountsAlwaysSumToTheReqnoAndStayNonNegative) {
     const int reqno = std::uniform_int_distribution<int>(0, 12)(rng);
     const auto got = counts_for_reqno(counts, generality, reqno);
     ASSERT_EQ(std::accumulate(got.begin(), got.end(), 0), reqno) << i;
+    const std::size_t general = static_cast<std::size_t>(
+        std::min_element(generality.begin(), generality.end()) - generality.begin());  // the first of the most general
     for (std::size_t k = 0; k < n; ++k) {
-      ASSERT_GE(got[k], 0);
-      // Only the most general slots change while a more specific one keeps its count.
-      if (got[k] != counts[k])
-        for (std::size_t j = 0; j < n; ++j)
-          if (generality[j] > generality[k] && reqno >= std::accumulate(counts.begin(), counts.end(), 0))
-            ASSERT_EQ(got[j], counts[j]) << i;
+      ASSERT_GE(got[k], 0) << i;
+      // An increase changes only that slot; a decrease never raises a count.
+      if (reqno >= std::accumulate(counts.begin(), counts.end(), 0)) {
+        if (k != general) {
+          ASSERT_EQ(got[k], counts[k]) << i;
+        }
+      } else {
+        ASSERT_LE(got[k], counts[k]) << i;
+      }
     }
   }
 }

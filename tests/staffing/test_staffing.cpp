@@ -152,6 +152,8 @@ TEST(Staffing, VersatileRobotTakesTheSlotOnlyItCanFillInEitherOrder) {
   const std::vector<int> counts{1, 1};
   const SlotRow x = slot_bit(0), y = slot_bit(1);
   for (const auto& team : {std::vector<SlotRow>{x | y, x}, std::vector<SlotRow>{x, x | y}}) {
+    EXPECT_TRUE(can_fill(counts, team));
+    EXPECT_EQ(max_filled(counts, team), 2);
     const auto a = assign(counts, team);
     ASSERT_TRUE(a.complete());
     const std::size_t versatile = team[0] == (x | y) ? 0 : 1;

@@ -3,6 +3,7 @@
 
 #include <demir/interfaces/world_model.hpp>
 #include <demir/plugin/loader.hpp>
+#include <demir/plugin/plugin_failure.hpp>
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,8 @@ TEST(Abstract, NoSpaceAndCommandsIgnored) {
   EXPECT_FALSE(w->object_pose("o"));
   w->disable("b");
   EXPECT_FALSE(w->robot("b").alive);
-  EXPECT_THROW(w->command("zz", {}), std::invalid_argument);
+  // The plugin's std::invalid_argument reaches the caller as the kernel's PluginFailure.
+  EXPECT_THROW(w->command("zz", {}), demir::PluginFailure);
   EXPECT_THROW(loader.create<demir::WorldModel>("abstract", demir::test::yaml("speed: 1")), demir::InputError);
 }
 

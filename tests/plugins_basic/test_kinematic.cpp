@@ -3,6 +3,7 @@
 
 #include <demir/interfaces/world_model.hpp>
 #include <demir/plugin/loader.hpp>
+#include <demir/plugin/plugin_failure.hpp>
 
 #include <gtest/gtest.h>
 
@@ -192,9 +193,10 @@ TEST(Kinematic, DisabledRobotStopsAndBadCallsAreErrors) {
   w->step(1.0);
   EXPECT_FALSE(w->robot("a").alive);
   EXPECT_EQ(w->robot("a").pose.position, demir::Vec2(1, 1));
-  EXPECT_THROW((void)w->robot("b"), std::invalid_argument);
-  EXPECT_THROW(w->command("a", demir::test::drive(NAN, 0.0)), std::invalid_argument);
-  EXPECT_THROW(w->step(0.0), std::invalid_argument);
+  // The plugin's std::invalid_argument reaches the caller as the kernel's PluginFailure.
+  EXPECT_THROW((void)w->robot("b"), demir::PluginFailure);
+  EXPECT_THROW(w->command("a", demir::test::drive(NAN, 0.0)), demir::PluginFailure);
+  EXPECT_THROW(w->step(0.0), demir::PluginFailure);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include <demir/config/params.hpp>
 #include <demir/plugin/loader.hpp>
 
+#include "plugin_boundary.hpp"
+
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
@@ -242,8 +244,9 @@ const PluginRecord& PluginLoader::find(const std::string& id) {
 
 namespace {
 
-// Calls into a plugin: its input errors pass as they are (they say where and what); anything
-// else it throws becomes a PluginError naming the plugin and what it failed to do.
+// Calls into a plugin: its input errors pass as they are (they say where and what), as copies
+// the kernel owns; anything else it throws becomes a PluginError naming the plugin and what it
+// failed to do.
 template <class F>
 void guarded(Kind kind, const std::string& id, const fs::path& file, const char* failed_to, F&& f) {
   const auto failure = [&](const std::string& why) {
@@ -252,10 +255,10 @@ void guarded(Kind kind, const std::string& id, const fs::path& file, const char*
   };
   try {
     f();
-  } catch (const InputError&) {
-    throw;
-  } catch (const InputErrors&) {
-    throw;
+  } catch (const InputErrors& e) {
+    throw InputErrors(e.errors());  // copied here: the plugin's own object may die with its library
+  } catch (const InputError& e) {
+    throw InputError(e);
   } catch (const std::exception& e) {
     throw failure(e.what());
   } catch (...) {
@@ -281,7 +284,7 @@ std::shared_ptr<Plugin> PluginLoader::create(Kind kind, const std::string& id, c
     throw PluginError(std::string(plugin::to_string(kind)) + " plugin '" + id + "' (" + rec.file.string() +
                       ") returned nothing from its factory");
   // The deleter holds the library: it is unloaded only after the object is gone.
-  return std::shared_ptr<Plugin>(made, [lib](Plugin* p) { delete p; });
+  return detail::guard_plugin(kind, id, std::shared_ptr<Plugin>(made, [lib](Plugin* p) { delete p; }));
 }
 
 }  // namespace demir

@@ -196,117 +196,136 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   std::vector<std::shared_ptr<const Envelope>> held;
   const long traj_every = options.trajectory_period > 0 ? std::max(1L, std::lround(options.trajectory_period / dt)) : 1;
 
-  while (true) {
-    const double now = world->time();
-    while (failure_next < failures.size() && failures[failure_next].at <= now + 1e-9) {
-      const auto& f = failures[failure_next++];
-      if (!dead.insert(f.robot).second) continue;
-      is_dead[static_cast<std::size_t>(std::find(ids.begin(), ids.end(), f.robot) - ids.begin())] = 1;
-      world->disable(f.robot);
-      log({.t = now, .type = "robot_failed", .robots = {f.robot}});
-    }
-    env.refresh(is_dead);
-    agent::Outbox out;
-    decoded.clear();
-    std::vector<RobotCommand> commands(agents.size());
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (is_dead[i]) continue;
-      commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
-      flush(ids[i], out);
-    }
-    // Message rounds until quiet, then let deadline-0 auctions close and agents decide on the
-    // news, until nothing more is said. A robot that committed during the rounds steps again at
-    // this instant (its first command replaces the idle one), so a coalition formed now can
-    // report in place and start now; then the rounds go on.
-    for (int round = 0, restep = 0; round < options.max_rounds; ++round) {
-      bool delivered = false;
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        transport->receive_view(ids[i], envelopes, held);
-        if (is_dead[i] || envelopes.empty()) continue;
-        inbox.clear();
-        for (const auto* e : envelopes) {
-          if (const auto d = decoded.decode(e->payload); d.message) inbox.push_back(d);
-          else ++result.refused;
-        }
-        delivered = true;
-        agents[i]->receive(now, inbox, out);
-        flush(ids[i], out);
+  // Anything that escapes the loop (a plugin's PluginFailure or bad input, a full disk) ends the
+  // run here: what it recorded stays written, the summary says it is incomplete and why, and
+  // the error goes on to the caller.
+  std::exception_ptr stopped_by;
+  std::string stopped_why;
+  try {
+    while (true) {
+      const double now = world->time();
+      result.end_time = now;  // so far
+      while (failure_next < failures.size() && failures[failure_next].at <= now + 1e-9) {
+        const auto& f = failures[failure_next++];
+        if (!dead.insert(f.robot).second) continue;
+        is_dead[static_cast<std::size_t>(std::find(ids.begin(), ids.end(), f.robot) - ids.begin())] = 1;
+        world->disable(f.robot);
+        log({.t = now, .type = "robot_failed", .robots = {f.robot}});
       }
-      if (delivered) continue;
-      bool said = false;
+      env.refresh(is_dead);
+      agent::Outbox out;
+      decoded.clear();
+      std::vector<RobotCommand> commands(agents.size());
       for (std::size_t i = 0; i < agents.size(); ++i) {
         if (is_dead[i]) continue;
-        agents[i]->quiet(now, out);
-        said = flush(ids[i], out) || said;
-      }
-      if (said) continue;
-      bool stepped = false;
-      for (std::size_t i = 0; i < agents.size() && restep < options.max_rounds; ++i) {
-        if (is_dead[i] || !agents[i]->wants_step()) continue;
         commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
         flush(ids[i], out);
-        stepped = true;
       }
-      if (!stepped) break;
-      ++restep;
-    }
-    for (std::size_t i = 0; i < agents.size(); ++i)
-      if (!is_dead[i]) world->command(ids[i], commands[i]);
-
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      const auto st = world->robot(ids[i]);
-      auto& s = stats[i];
-      s.path += distance(s.last, st.pose.position);
-      s.last = st.pose.position;
-      if (traj_out.is_open() && step_index % traj_every == 0) {
-        char row[160];
-        std::snprintf(row, sizeof row, "%.6f,%s,%.6f,%.6f,%.6f\n", now, ids[i].c_str(), st.pose.position.x(),
-                      st.pose.position.y(), st.pose.heading);
-        traj_out << row;
-      }
-    }
-
-    std::string stop;
-    if (achieved.size() == mission.size()) {
-      result.achieved = true;
-      stop = "achieved";
-    } else if (restaff) {
-      restaff = false;
-      for (const auto& t : mission.tasks())
-        if (!achieved.count(t.id) && !staffable(t, reqno[t.id], *types.at(t.type), team, dead)) {
-          stop = "unachievable: no robots left for " + t.id;
-          break;
+      // Message rounds until quiet, then let deadline-0 auctions close and agents decide on the
+      // news, until nothing more is said. A robot that committed during the rounds steps again at
+      // this instant (its first command replaces the idle one), so a coalition formed now can
+      // report in place and start now; then the rounds go on.
+      for (int round = 0, restep = 0; round < options.max_rounds; ++round) {
+        bool delivered = false;
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          transport->receive_view(ids[i], envelopes, held);
+          if (is_dead[i] || envelopes.empty()) continue;
+          inbox.clear();
+          for (const auto* e : envelopes) {
+            if (const auto d = decoded.decode(e->payload); d.message) inbox.push_back(d);
+            else ++result.refused;
+          }
+          delivered = true;
+          agents[i]->receive(now, inbox, out);
+          flush(ids[i], out);
         }
+        if (delivered) continue;
+        bool said = false;
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          if (is_dead[i]) continue;
+          agents[i]->quiet(now, out);
+          said = flush(ids[i], out) || said;
+        }
+        if (said) continue;
+        bool stepped = false;
+        for (std::size_t i = 0; i < agents.size() && restep < options.max_rounds; ++i) {
+          if (is_dead[i] || !agents[i]->wants_step()) continue;
+          commands[i] = agents[i]->step(now, dt, world->robot(ids[i]), out);
+          flush(ids[i], out);
+          stepped = true;
+        }
+        if (!stepped) break;
+        ++restep;
+      }
+      for (std::size_t i = 0; i < agents.size(); ++i)
+        if (!is_dead[i]) world->command(ids[i], commands[i]);
+
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const auto st = world->robot(ids[i]);
+        auto& s = stats[i];
+        s.path += distance(s.last, st.pose.position);
+        s.last = st.pose.position;
+        if (traj_out.is_open() && step_index % traj_every == 0) {
+          char row[160];
+          std::snprintf(row, sizeof row, "%.6f,%s,%.6f,%.6f,%.6f\n", now, ids[i].c_str(), st.pose.position.x(),
+                        st.pose.position.y(), st.pose.heading);
+          traj_out << row;
+        }
+      }
+
+      std::string stop;
+      if (achieved.size() == mission.size()) {
+        result.achieved = true;
+        stop = "achieved";
+      } else if (restaff) {
+        restaff = false;
+        for (const auto& t : mission.tasks())
+          if (!achieved.count(t.id) && !staffable(t, reqno[t.id], *types.at(t.type), team, dead)) {
+            stop = "unachievable: no robots left for " + t.id;
+            break;
+          }
+      }
+      if (stop.empty() && !result.achieved && now + dt > config.time_limit + 1e-9) stop = "time limit";
+      if (tty && (!stop.empty() || std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(250))) {
+        last_progress = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "\r  t = %9.2f s   tasks %zu/%zu   messages %llu ", now, achieved.size(), mission.size(),
+                     static_cast<unsigned long long>(transport->stats().sent));
+        if (!stop.empty()) std::fprintf(stderr, "\n");
+      }
+      if (!stop.empty()) {
+        result.reason = stop;
+        result.end_time = now;
+        log({.t = now, .type = "mission_end", .reason = stop, .achieved = result.achieved});
+        break;
+      }
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (is_dead[i]) continue;
+        (agents[i]->busy() ? stats[i].busy : stats[i].idle) += dt;
+      }
+      world->step(dt);
+      ++step_index;
     }
-    if (stop.empty() && !result.achieved && now + dt > config.time_limit + 1e-9) stop = "time limit";
-    if (tty && (!stop.empty() || std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(250))) {
-      last_progress = std::chrono::steady_clock::now();
-      std::fprintf(stderr, "\r  t = %9.2f s   tasks %zu/%zu   messages %llu ", now, achieved.size(), mission.size(),
-                   static_cast<unsigned long long>(transport->stats().sent));
-      if (!stop.empty()) std::fprintf(stderr, "\n");
+    result.transport = transport->stats();
+    transport->close();
+  } catch (const std::exception& e) {
+    stopped_by = std::current_exception();
+    stopped_why = e.what();
+    result.achieved = false;
+    result.reason = "incomplete: " + stopped_why;
+    try {
+      result.transport = transport->stats();  // what it counted so far, unless it is what failed
+    } catch (const std::exception&) {
     }
-    if (!stop.empty()) {
-      result.reason = stop;
-      result.end_time = now;
-      log({.t = now, .type = "mission_end", .reason = stop, .achieved = result.achieved});
-      break;
-    }
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (is_dead[i]) continue;
-      (agents[i]->busy() ? stats[i].busy : stats[i].idle) += dt;
-    }
-    world->step(dt);
-    ++step_index;
+    log({.t = result.end_time, .type = "mission_end", .reason = result.reason, .achieved = false});
   }
   if (!result.achieved) result.completion_time = result.end_time;
   result.tasks_achieved = achieved.size();
-  result.transport = transport->stats();
-  transport->close();
 
   if (!options.out_dir.empty()) {
     Json s;
     s["achieved"] = result.achieved;
     s["reason"] = result.reason;
+    if (stopped_by) s["incomplete"] = true;
     s["tasks_total"] = result.tasks_total;
     s["tasks_achieved"] = result.tasks_achieved;
     s["completion_time_s"] = result.completion_time;
@@ -343,6 +362,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     std::ofstream f(options.out_dir / "summary.json");
     f << s.dump(2) << '\n';
   }
+  if (stopped_by) std::rethrow_exception(stopped_by);
   return result;
 }
 

@@ -14,6 +14,7 @@ struct WorldFlags {
   long long seed{-1};
   bool quiet{false};
   bool deterministic{false};
+  bool overwrite{false};  // replace demir's files in a folder demir did not mark (output_folder.hpp)
   double wait{30.0};     // s the world waits for every agent to join
   double timeout{5.0};   // s an agent has to answer a request
   double realtime{0.0};  // simulated time at most this many times wall time; 0 = as fast as possible
@@ -25,6 +26,7 @@ inline std::shared_ptr<WorldFlags> add_world_flags(CLI::App* cmd) {
   auto f = std::make_shared<WorldFlags>();
   cmd->add_option("CONFIG", f->config, "Run config (YAML)")->required();
   cmd->add_option("--out", f->out, "Output folder (default: out)");
+  cmd->add_flag("--overwrite", f->overwrite, "Replace demir's output files in --out even if an earlier demir did not write them");
   cmd->add_option("--seed", f->seed, "Seed, overriding the config's");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress line on stderr");
   cmd->add_flag("--deterministic-summary", f->deterministic, "Leave wall-clock decision timings out of summary.json");

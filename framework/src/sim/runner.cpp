@@ -3,6 +3,7 @@
 #include <demir/agent/agent.hpp>
 #include <demir/core/id_index.hpp>
 #include <demir/sim/agent_setup.hpp>
+#include <demir/sim/output_folder.hpp>
 #include <demir/protocol/codec.hpp>
 
 #include "decode_cache.hpp"
@@ -155,7 +156,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
 
   std::ofstream events_out, traj_out;
   if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
+    claim_output_folder(options.out_dir, options.overwrite);
     events_out.open(options.out_dir / "events.jsonl");
     traj_out.open(options.out_dir / "trajectories.csv");
     if (!events_out || !traj_out) throw InputError("cannot write to output folder '" + options.out_dir.string() + "'");

@@ -13,6 +13,7 @@
 // this process put on the wire has gone through the hub and reached its local receivers, so the
 // result never depends on how fast the sockets were.
 #include <demir/comms/frame.hpp>
+#include <demir/comms/ipc_endpoint.hpp>
 #include <demir/comms/mailbox.hpp>
 #include <demir/comms/printable_id.hpp>
 #include <demir/comms/radio_model.hpp>
@@ -61,6 +62,8 @@ class ZmqRadio final : public demir::Transport {
       params.fail("endpoint", "'endpoint' must start with inproc://, tcp:// or ipc://, got '" + endpoint_ + "'");
     if (!hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0)
       params.fail("endpoint", "an inproc:// endpoint only works within one transport; use tcp:// with 'mode: connect'");
+    if (hosts_hub_)
+      if (const auto refusal = demir::comms::ipc_bind_refusal(endpoint_); !refusal.empty()) params.fail("endpoint", refusal);
     private_wire_ = hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0;
     timeout_ = params.number("timeout", 5.0, "s");
     if (timeout_ <= 0.0) params.fail("timeout", "'timeout' must be > 0 s");
@@ -90,7 +93,11 @@ class ZmqRadio final : public demir::Transport {
         hub_.emplace(*context_, zmq::socket_type::router);
         tune(*hub_);
         hub_->set(zmq::sockopt::router_mandatory, 1);
+        // Again here: the path may have appeared since the parameters were read.
+        if (const auto refusal = demir::comms::ipc_bind_refusal(endpoint_); !refusal.empty())
+          throw demir::InputError("transport 'zmq_radio': cannot bind " + refusal);
         hub_->bind(endpoint_);
+        hub_bound_ = true;
         bound_ = hub_->get(zmq::sockopt::last_endpoint);  // resolves tcp://host:* to the real port
       } else {
         bound_ = endpoint_;
@@ -184,6 +191,8 @@ class ZmqRadio final : public demir::Transport {
     unflushed_ = 0;
     hub_.reset();
     context_.reset();
+    if (hub_bound_) demir::comms::remove_ipc_socket(endpoint_);  // the socket this run made
+    hub_bound_ = false;
     hub_expected_ = 0;
     open_ = false;
   }
@@ -511,6 +520,7 @@ class ZmqRadio final : public demir::Transport {
   const demir::TransportEnvironment* env_{nullptr};
   demir::TransportStats stats_;
   bool open_{false};
+  bool hub_bound_{false};  // this transport bound endpoint_ (so an ipc socket file there is its own)
 };
 
 }  // namespace

@@ -1,14 +1,16 @@
-// demir launch CONFIG [--out DIR] [--seed N] [--deterministic-summary] [--agent-timeout S]
+// demir launch CONFIG [--out DIR] [--overwrite] [--seed N] [--deterministic-summary] [--agent-timeout S]
 //                     [--wait-agents S] [--realtime-factor F] [--trajectory-period S] [--quiet]
 // A distributed run on this machine (docs/distributed.md): starts `demir world` on a free tcp
 // loopback port and one `demir agent` process per robot (this same executable), leaves the
-// usual files in DIR (agents' logs in DIR/agents/), and exits with the world's status. If an
-// agent fails or this process is interrupted, every child is stopped.
+// usual files in DIR (agents' logs in DIR/agents/), and exits with the world's status. An agent
+// that dies is a failed robot and the run goes on; one that refuses its input, or this process
+// being interrupted, stops every child.
 #include "command.hpp"
 #include "world_flags.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/core/error.hpp>
+#include <demir/sim/output_folder.hpp>
 
 #include <atomic>
 #include <cerrno>
@@ -126,6 +128,7 @@ std::function<int()> setup(CLI::App& app) {
     const auto cfg = demir::load_run_config(f->config);  // bad input: exit 2 before any process starts
     const std::string exe = self_exe();
     const std::filesystem::path dir(f->out);
+    demir::sim::claim_output_folder(dir, f->overwrite);  // the world then finds it marked as demir's
     std::filesystem::create_directories(dir / "agents");
 
     std::vector<std::string> world_args{"world", f->config, "--bind", "tcp://127.0.0.1:0", "--out", f->out,

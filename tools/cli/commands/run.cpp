@@ -1,4 +1,4 @@
-// demir run CONFIG [--seed N] [--out DIR] [--quiet] [--fail ROBOT@TIME]... [--deterministic-summary]
+// demir run CONFIG [--seed N] [--out DIR] [--overwrite] [--quiet] [--fail ROBOT@TIME]... [--deterministic-summary]
 // Failures: the config's `failures:` list plus every --fail.
 // Exit status: 0 achieved, 3 not achieved (unachievable or time limit), 2 bad input.
 #include "command.hpp"
@@ -33,11 +33,13 @@ std::function<int()> setup(CLI::App& app) {
   auto seed = std::make_shared<long long>(-1);
   auto quiet = std::make_shared<bool>(false);
   auto deterministic = std::make_shared<bool>(false);
+  auto overwrite = std::make_shared<bool>(false);
   auto fails = std::make_shared<std::vector<std::string>>();
   auto traj = std::make_shared<double>(0.5);
   cmd->add_option("CONFIG", *config, "Run config (YAML)")->required();
   cmd->add_option("--seed", *seed, "Seed, overriding the config's");
   cmd->add_option("--out", *out, "Output folder (default: out)");
+  cmd->add_flag("--overwrite", *overwrite, "Replace demir's output files in --out even if an earlier demir did not write them");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line on stderr");
   cmd->add_flag("--deterministic-summary", *deterministic, "Leave wall-clock decision timings out of summary.json");
   cmd->add_option("--fail", *fails, "Inject a robot failure, ROBOT@TIME (seconds); repeatable, added to the config's failures:");
@@ -48,6 +50,7 @@ std::function<int()> setup(CLI::App& app) {
     if (*seed >= 0) cfg.seed = static_cast<std::uint64_t>(*seed);
     demir::sim::RunOptions opt;
     opt.out_dir = *out;
+    opt.overwrite = *overwrite;
     opt.deterministic_summary = *deterministic;
     opt.progress = !*quiet;
     if (!(*traj >= 0)) throw demir::InputError("--trajectory-period must be >= 0");

@@ -49,6 +49,7 @@ std::function<int()> setup(CLI::App& app) {
 
     demir::sim::RunOptions opt;
     opt.out_dir = f->out;
+    opt.overwrite = f->overwrite;
     opt.deterministic_summary = f->deterministic;
     opt.progress = !f->quiet;
     opt.trajectory_period = f->traj;

@@ -2,6 +2,7 @@
 
 #include "printable.hpp"
 
+#include <demir/comms/ipc_endpoint.hpp>
 #include <demir/core/error.hpp>
 
 #include <algorithm>
@@ -31,6 +32,8 @@ zmq::socket_t make_world_socket(zmq::context_t& context, const std::string& bind
   // A send to an agent whose connection is gone fails at once instead of vanishing.
   s.set(zmq::sockopt::router_mandatory, 1);
   if (curve) apply_server(s, *curve, *zap);
+  if (const auto refusal = comms::ipc_bind_refusal(bind); !refusal.empty())
+    throw InputError("cannot bind the world's control socket to " + refusal);
   try {
     s.bind(bind);
   } catch (const zmq::error_t& e) {
@@ -47,7 +50,10 @@ WorldServer::WorldServer(WorldServerOptions options)
   router_ = make_world_socket(context_, options_.bind, endpoint_, options_.curve ? &*options_.curve : nullptr, zap_.get());
 }
 
-WorldServer::~WorldServer() = default;
+WorldServer::~WorldServer() {
+  router_.close();
+  comms::remove_ipc_socket(options_.bind);  // the socket file this world bound, if ipc://
+}
 
 void WorldServer::send(const std::string& connection, const control::Frame& frame) {
   const std::string bytes = encode(frame);

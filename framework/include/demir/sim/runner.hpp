@@ -23,6 +23,7 @@ struct Failure {
 
 struct RunOptions {
   std::filesystem::path out_dir;      // where the three files go; empty = write nothing
+  bool overwrite{false};              // replace demir's files in a folder not marked as demir's (output_folder.hpp)
   std::vector<Failure> failures;
   double trajectory_period{0.5};      // s between trajectory rows (0 = every step)
   bool deterministic_summary{false};  // leave the wall-clock decision timings out of summary.json

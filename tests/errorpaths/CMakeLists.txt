@@ -6,7 +6,7 @@ foreach(kind task cost tiebreak transport world)
   demir_add_plugin(faulty_${kind} SOURCES faulty_plugins/faulty_${kind}.cpp OUTPUT_DIRECTORY ${faulty_dir} NO_INSTALL)
 endforeach()
 
-foreach(test exits_cleanly nothing_destroyed faulty_plugins)
+foreach(test exits_cleanly nothing_destroyed faulty_plugins dead_agent)
   add_test(NAME errorpaths.${test} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh
     $<TARGET_FILE:demir_cli> ${faulty_dir} ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(errorpaths.${test} PROPERTIES LABELS errorpaths TIMEOUT 120)

@@ -349,6 +349,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
       const auto& st = stats[i];
       robots[id] = {{"busy_s", st.busy}, {"idle_s", st.idle}, {"path_length_m", st.path}, {"tasks", st.tasks},
                     {"failed", dead.count(id) > 0}};
+      if (const auto lost = agents[i]->lost(); !lost.empty()) robots[id]["agent_lost"] = lost;
     }
     s["robots"] = robots;
     if (!options.deterministic_summary) {

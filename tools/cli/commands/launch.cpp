@@ -3,8 +3,8 @@
 // A distributed run on this machine (docs/distributed.md): starts `demir world` on a free tcp
 // loopback port and one `demir agent` process per robot (this same executable), leaves the
 // usual files in DIR (agents' logs in DIR/agents/), and exits with the world's status. An agent
-// that dies is a failed robot and the run goes on; one that refuses its input, or this process
-// being interrupted, stops every child.
+// that dies does not end the run; one that refuses its input, or this process being
+// interrupted, stops every child.
 #include "command.hpp"
 #include "world_flags.hpp"
 
@@ -187,12 +187,18 @@ std::function<int()> setup(CLI::App& app) {
         children.stop();
         return code;
       }
-      if (code != 0) {
-        std::cerr << "demir launch: " << name << " exited with status " << code << " (log: "
-                  << (dir / "agents").string() << "/); stopping the run\n";
+      // An agent that refused its input stops the run: every agent reads the same config. Any
+      // other death (a crash, kill -9) is the world's to handle (docs/distributed.md, Failures):
+      // the others presume the robot failed, the mission goes on, the summary names the agent.
+      if (code == demir::cli::kBadInput) {
+        std::cerr << "demir launch: " << name << " refused its input (log: " << (dir / "agents").string()
+                  << "/); stopping the run\n";
         children.stop();
-        return code == demir::cli::kBadInput ? demir::cli::kBadInput : demir::cli::kFailure;
+        return demir::cli::kBadInput;
       }
+      if (code != 0)
+        std::cerr << "demir launch: " << name << " ended with status " << code << " (log: " << (dir / "agents").string()
+                  << "/); the world goes on without it\n";
     }
   };
 }

@@ -9,6 +9,9 @@ namespace demir::distributed {
 void RemoteAgent::die(double now, const std::string& reason) {
   if (dead_) return;
   dead_ = true;
+  char at[48];
+  std::snprintf(at, sizeof at, "at t = %.3f s: ", now);
+  why_ = at + reason;
   busy_ = false;
   server_.stats().dead.push_back({robot_, now, reason});
   std::fprintf(stderr, "demir world: agent of robot %s is dead at t = %.3f s (%s): its robot stands still from now on\n",

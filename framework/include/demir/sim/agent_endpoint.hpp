@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace demir::sim {
@@ -22,6 +23,9 @@ class DEMIR_API AgentEndpoint {
   // Whether, after the last call, it holds a commitment made at this instant whose execution
   // has not been stepped (Agent::wants_step): the runner steps it again at the same instant.
   [[nodiscard]] virtual bool wants_step() const = 0;
+  // Why and when the agent was lost for good (its process died or went silent), "" while it
+  // answers; the summary records it (robots.ID.agent_lost).
+  [[nodiscard]] virtual std::string lost() const { return {}; }
 };
 
 // The agent in this process.

@@ -1,8 +1,9 @@
 #pragma once
 // The runner's AgentEndpoint for an agent in another process: every call becomes one lockstep
-// request to that agent over the WorldServer. An agent that does not answer in time is dead:
-// from then on its robot gets a zero command and says nothing (a dead brain in a live body),
-// which the other agents notice through their heartbeat timeout, as for any silent robot.
+// request to that agent over the WorldServer. An agent that does not answer in time (or whose
+// connection is gone) is dead: from then on its robot gets a zero command and says nothing (a
+// dead brain in a live body), which the other agents notice through their heartbeat timeout, as
+// for any silent robot; lost() says when and why, for the summary.
 #include <demir/distributed/world_server.hpp>
 #include <demir/sim/agent_endpoint.hpp>
 
@@ -23,6 +24,7 @@ class RemoteAgent final : public sim::AgentEndpoint {
   [[nodiscard]] bool busy() const override { return busy_; }
   [[nodiscard]] bool wants_step() const override { return wants_step_; }
   [[nodiscard]] bool dead() const { return dead_; }
+  [[nodiscard]] std::string lost() const override { return dead_ ? why_ : std::string(); }
 
  private:
   // Sends the request and moves the reply's outbox into `out`; false when the agent is dead.
@@ -34,6 +36,7 @@ class RemoteAgent final : public sim::AgentEndpoint {
   bool busy_{false};
   bool wants_step_{false};
   bool dead_{false};
+  std::string why_;
 };
 
 // The runner's factory hook: one RemoteAgent per robot, started where the world placed it.

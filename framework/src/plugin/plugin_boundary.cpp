@@ -77,6 +77,9 @@ class GuardedTaskType final : public TaskType {
   [[nodiscard]] std::vector<std::string> required_capabilities() const override {
     return origin_.call("required_capabilities()", [&] { return inner_->required_capabilities(); });
   }
+  [[nodiscard]] WorldFeatures world_needs() const override {
+    return origin_.call("world_needs()", [&] { return inner_->world_needs(); });
+  }
   [[nodiscard]] std::string default_cost_function() const override {
     return origin_.call("default_cost_function()", [&] { return inner_->default_cost_function(); });
   }

@@ -20,15 +20,21 @@ struct OwnError : std::runtime_error {
 
 class Fault {
  public:
-  // Reads the fault's keys and refuses any key outside them and `own_keys`.
-  Fault(const demir::Params& params, std::string plugin, std::vector<std::string> own_keys) : plugin_(std::move(plugin)) {
-    own_keys.insert(own_keys.end(), {"fail_in", "after", "throw"});
-    params.allow(own_keys);
+  // Refuses any key but the fault's, and a `throw` it does not know (the plugins' validate_params).
+  static void check_params(const demir::Params& params) {
+    params.allow({"fail_in", "after", "throw"});
+    const std::string kind = params.string("throw", "own");
+    if (kind != "own" && kind != "runtime_error" && kind != "input" && kind != "int")
+      params.fail("throw", "'throw' must be own, runtime_error, input or int");
+    (void)params.string("fail_in", "");
+    (void)params.integer("after", 0);
+  }
+
+  Fault(const demir::Params& params, std::string plugin) : plugin_(std::move(plugin)) {
+    check_params(params);
     call_ = params.string("fail_in", "");
     after_ = params.integer("after", 0);
     kind_ = params.string("throw", "own");
-    if (kind_ != "own" && kind_ != "runtime_error" && kind_ != "input" && kind_ != "int")
-      params.fail("throw", "'throw' must be own, runtime_error, input or int");
     check("constructor");
   }
 

@@ -7,7 +7,8 @@ namespace {
 
 class FaultyCost final : public demir::CostFunction {
  public:
-  explicit FaultyCost(const demir::Params& params) : fault_(params, "faulty_cost", {}) {}
+  static void validate_params(const demir::Params& params) { Fault::check_params(params); }
+  explicit FaultyCost(const demir::Params& params) : fault_(params, "faulty_cost") {}
   [[nodiscard]] double cost(const demir::CostQuery&) const override {
     fault_.check("cost");
     return 1.0;

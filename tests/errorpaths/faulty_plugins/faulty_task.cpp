@@ -28,11 +28,16 @@ class FaultyExecution final : public demir::TaskExecution {
 
 class FaultyTask final : public demir::TaskType {
  public:
-  explicit FaultyTask(const demir::Params& params) : fault_(params, "faulty_task", {}) {}
+  static void validate_params(const demir::Params& params) { Fault::check_params(params); }
+  explicit FaultyTask(const demir::Params& params) : fault_(params, "faulty_task") {}
   void validate(const demir::Task& task, const demir::Scenario&) const override {
     fault_.check("validate");
     task.relinfo.allow({"duration"});
     (void)task.relinfo.number("duration", 1.0, "s");
+  }
+  [[nodiscard]] demir::WorldFeatures world_needs() const override {
+    fault_.check("world_needs");
+    return {};
   }
   [[nodiscard]] std::string default_cost_function() const override {
     fault_.check("default_cost_function");

@@ -8,7 +8,8 @@ namespace {
 
 class FaultyTieBreak final : public demir::TieBreakRule {
  public:
-  explicit FaultyTieBreak(const demir::Params& params) : fault_(params, "faulty_tiebreak", {}) {}
+  static void validate_params(const demir::Params& params) { Fault::check_params(params); }
+  explicit FaultyTieBreak(const demir::Params& params) : fault_(params, "faulty_tiebreak") {}
   [[nodiscard]] bool wins(const demir::AuctionClaim& a, const demir::AuctionClaim& b) const override {
     fault_.check("wins");
     return a.reqno != b.reqno ? a.reqno > b.reqno : a.task < b.task;

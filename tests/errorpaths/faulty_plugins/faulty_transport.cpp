@@ -10,7 +10,8 @@ namespace {
 
 class FaultyTransport final : public demir::Transport {
  public:
-  explicit FaultyTransport(const demir::Params& params) : fault_(params, "faulty_transport", {}) {}
+  static void validate_params(const demir::Params& params) { Fault::check_params(params); }
+  explicit FaultyTransport(const demir::Params& params) : fault_(params, "faulty_transport") {}
   void open(const std::vector<std::string>& robots, const std::vector<std::string>&, const demir::TransportEnvironment&,
             std::uint64_t) override {
     fault_.check("open");

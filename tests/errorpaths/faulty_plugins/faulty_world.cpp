@@ -10,7 +10,8 @@ namespace {
 
 class FaultyWorld final : public demir::WorldModel {
  public:
-  explicit FaultyWorld(const demir::Params& params) : fault_(params, "faulty_world", {}) {}
+  static void validate_params(const demir::Params& params) { Fault::check_params(params); }
+  explicit FaultyWorld(const demir::Params& params) : fault_(params, "faulty_world") {}
   [[nodiscard]] Features features() const override {
     fault_.check("features");
     Features f;

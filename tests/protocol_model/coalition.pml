@@ -1,0 +1,485 @@
+/* The agents' auction and coalition protocol (docs/allocation.md, docs/protocol.md) as a
+ * Promela model for SPIN. docs/protocol.md, "The model", maps every part to the code.
+ *
+ * Three robots, two tasks: T0 needs one robot, T1 a coalition of two; every robot fits both.
+ * The radio loses and reorders messages (each within a budget, so the search is finite;
+ * reordering keeps each sender-to-receiver order, as every transport does), and one robot may
+ * crash at any moment. Duplicates are not modelled as messages: every agent drops a message
+ * whose (sender, seq) it has seen before any handler runs (Beliefs::kSeenWindow, tested in
+ * tests/agent and tests/sim's DuplicatedMessagesChangeNothing), so a duplicate is a no-op. Costs are abstracted away: whoever may
+ * announce, bid or be chosen by the code's rules may do so here in any order, so every cost
+ * ranking is covered. Time is abstracted too: heartbeats, deadlines and failure detection are
+ * actions that may happen at any point; the two timing facts the code relies on are stated
+ * where they are used (FINISH and DETECT).
+ *
+ * Safety properties, checked as assertions (the same as tests/support/invariants' rules):
+ *   final     nothing starts, stops or is achieved again after a task is achieved
+ *   short     a coalition starts, and a task is achieved, only with reqno members, none of
+ *             them known to have failed
+ *   credited  a robot that crashed is never in a task_achieved
+ *   agreed    when a coalition starts, every live member is committed to it (same task, same
+ *             leader), so no robot is in two coalitions of one task
+ */
+
+#define NR 3          /* robots r0 r1 r2 */
+#define NT 2          /* tasks T0 (reqno 1), T1 (reqno 2) */
+#define NONE 255
+#define ALL 7         /* bits of all robots */
+#ifndef QSIZE
+#define QSIZE 14      /* messages in flight */
+#endif
+
+#ifndef MAXAUC
+#define MAXAUC 2      /* auctions each robot may open */
+#endif
+#ifndef LOSS
+#define LOSS 1        /* messages the radio may lose */
+#endif
+#ifndef REORDER
+#define REORDER 2     /* times it may deliver a later message first */
+#endif
+#ifndef RETX
+#define RETX 2        /* heartbeat retransmissions (Award, Ready) in all */
+#endif
+#ifndef STATUSES
+#define STATUSES 2    /* status broadcasts (heartbeats, keepalives) in all */
+#endif
+#ifndef CRASHES
+#define CRASHES 1
+#endif
+
+mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS };
+
+/* kind, task, from, to, members (or kept members of a re-recruit), auction id */
+chan net = [QSIZE] of { mtype, byte, byte, byte, byte, byte };
+
+byte reqno[NT];
+
+/* Agent::Commitment cur_ */
+byte cur_t[NR], cur_auc[NR], cur_aid[NR], cur_lead[NR], cur_mem[NR], cur_ready[NR];
+bool cur_started[NR];
+/* Agent::OwnAuction (at most one open per robot) */
+byte a_t[NR], a_id[NR], a_bids[NR], a_mem[NR], a_acc[NR], a_keep[NR], a_declined[NR];
+bool a_awarding[NR];
+byte aidc[NR];
+/* Beliefs */
+byte known_ach[NR];   /* tasks known achieved, bit per task */
+byte heard[NR * NT];
+byte coal[NR * NT];   /* the coalition believed to hold a task (0: open), bit per robot */
+byte aw_from[NR * NT], aw_aid[NR * NT];  /* Agent::award_of_: the last Award heard per task */  /* Agent::heard_: auctioneers whose auction of a task is open, bit per robot */
+byte presumed[NR];    /* robots presumed failed, bit per robot */
+bool crashed[NR];
+byte crashed_set;     /* the same, bit per robot */
+
+/* Ghost state for the properties */
+bool ach_emitted[NT];
+byte k_, p_, more_;   /* loop and scratch variables of the inlines (all steps are atomic) */
+byte budget_loss = LOSS, budget_reorder = REORDER, budget_retx = RETX, budget_crash = CRASHES, budget_status = STATUSES;
+
+#define bit(r) (1 << (r))
+#define has(set, r) (((set) >> (r)) & 1)
+#define count(s) (((s) & 1) + (((s) >> 1) & 1) + (((s) >> 2) & 1))
+/* leader_of(): the auctioneer if a member, else the lowest member */
+#define lowest(s) (has(s, 0) -> 0 : (has(s, 1) -> 1 : 2))
+#define leader_of(auc, s) (has(s, auc) -> auc : lowest(s))
+/* a message of this kind addressed to robot r is in flight */
+#define inbound(r, k) (net ?? [k, _, _, r, _, _])
+
+inline send(s_kind, s_t, s_from, s_to, s_mem, s_aid) {
+  assert(nfull(net));   /* QSIZE bounds the model, not the radio: raise it if this fails */
+  net!s_kind, s_t, s_from, s_to, s_mem, s_aid
+}
+
+inline broadcast(b_kind, b_t, b_from, b_mem, b_aid) {
+  for (k_ : 0 .. NR - 1) {
+    if
+    :: k_ != b_from -> send(b_kind, b_t, b_from, k_, b_mem, b_aid)
+    :: else -> skip
+    fi
+  }
+  k_ = 0
+}
+
+inline drop_commitment(dc_i) {
+  cur_t[dc_i] = NONE; cur_auc[dc_i] = NONE; cur_aid[dc_i] = 0; cur_lead[dc_i] = NONE;
+  cur_mem[dc_i] = 0; cur_ready[dc_i] = 0; cur_started[dc_i] = false
+}
+
+inline end_auction(ea_i) {
+  a_t[ea_i] = NONE; a_id[ea_i] = 0; a_bids[ea_i] = 0; a_mem[ea_i] = 0; a_acc[ea_i] = 0; a_keep[ea_i] = 0;
+  a_declined[ea_i] = 0; a_awarding[ea_i] = false
+}
+
+inline commit(c_i, c_t, c_auc, c_aid, c_mem) {
+  cur_t[c_i] = c_t; cur_auc[c_i] = c_auc; cur_aid[c_i] = c_aid; cur_mem[c_i] = c_mem;
+  cur_lead[c_i] = leader_of(c_auc, c_mem); cur_ready[c_i] = 0; cur_started[c_i] = false;
+  if
+  :: cur_lead[c_i] == c_i -> cur_ready[c_i] = bit(c_i)   /* in place at once: the leader counts itself */
+  :: else -> send(READY, c_t, c_i, cur_lead[c_i], 0, 0)
+  fi
+}
+
+/* Agent::formed(): every member accepted; the auction is over. */
+inline formed(f_i) {
+  if
+  :: cur_t[f_i] == a_t[f_i] -> cur_mem[f_i] = a_mem[f_i]
+  :: else -> skip
+  fi;
+  end_auction(f_i)
+}
+
+/* Agent::close_auction() / on_reply()'s refill: choose members among the bids (any cost order). */
+inline pick_members(pm_i, pm_t, pm_need, pm_pool, pm_chosen) {
+  pm_chosen = 0;
+  for (p_ : 0 .. NR - 1) {
+    if
+    :: count(pm_chosen) < pm_need && has(pm_pool, p_) -> if :: pm_chosen = pm_chosen | bit(p_) :: skip fi
+    :: else -> skip
+    fi
+  }
+  p_ = 0
+}
+
+/* Agent::lost_member(): robot r is presumed failed by i. */
+inline lost_member(lm_i, lm_r) {
+  a_bids[lm_i] = a_bids[lm_i] & ~bit(lm_r);
+  if
+  :: a_t[lm_i] != NONE && a_awarding[lm_i] && has(a_mem[lm_i], lm_r) && !has(a_acc[lm_i], lm_r) ->
+     /* an award it never answered counts as declined: treated as a decline below */
+     a_mem[lm_i] = a_mem[lm_i] & ~bit(lm_r); a_declined[lm_i] = a_declined[lm_i] | bit(lm_r)
+  :: else -> skip
+  fi;
+  if
+  :: cur_t[lm_i] != NONE && has(cur_mem[lm_i], lm_r) ->
+     cur_mem[lm_i] = cur_mem[lm_i] & ~bit(lm_r);
+     cur_ready[lm_i] = cur_ready[lm_i] & ~bit(lm_r);
+     if
+     :: cur_lead[lm_i] == lm_r || cur_auc[lm_i] == lm_r -> cur_lead[lm_i] = lowest(cur_mem[lm_i]); cur_auc[lm_i] = cur_lead[lm_i];
+        if :: cur_lead[lm_i] == lm_i -> cur_ready[lm_i] = cur_ready[lm_i] | bit(lm_i) :: else -> skip fi
+     :: else -> skip
+     fi;
+     if
+     :: cur_lead[lm_i] == lm_i ->
+        if
+        :: cur_started[lm_i] -> assert(!ach_emitted[cur_t[lm_i]]); cur_started[lm_i] = false  /* task_stopped */
+        :: else -> skip
+        fi;
+        /* recruit(): re-recruit with the members left (a fresh auction id) */
+        if
+        :: a_t[lm_i] == NONE && aidc[lm_i] < MAXAUC + 1 ->
+           aidc[lm_i]++; a_t[lm_i] = cur_t[lm_i]; a_id[lm_i] = aidc[lm_i]; a_keep[lm_i] = cur_mem[lm_i]; a_bids[lm_i] = 0;
+           a_awarding[lm_i] = false; a_declined[lm_i] = 0;
+           broadcast(ANNOUNCE, cur_t[lm_i], lm_i, cur_mem[lm_i], a_id[lm_i])
+        :: else -> skip
+        fi
+     :: else -> skip
+     fi
+  :: else -> skip
+  fi
+}
+
+/* A task learned achieved from a Status: Agent::drop_task */
+inline status_achieved(sa_i, sa_t) {
+  heard[sa_i * NT + sa_t] = 0;
+  if :: cur_t[sa_i] == sa_t -> drop_commitment(sa_i) :: else -> skip fi;
+  if :: a_t[sa_i] == sa_t -> end_auction(sa_i) :: else -> skip fi
+}
+
+inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
+  if
+  :: has(known_ach[h_i], h_t) && h_kind != ACHIEVED -> skip   /* achieved is final: ignored */
+  :: else ->
+  if
+  :: h_kind == ANNOUNCE ->
+     heard[h_i * NT + h_t] = heard[h_i * NT + h_t] | bit(h_from);
+     if
+     :: cur_t[h_i] == h_t && cur_lead[h_i] == h_from && has(h_mem, h_i) ->
+        /* our leader regathers: wait for the newcomers */
+        cur_started[h_i] = false; cur_mem[h_i] = h_mem; send(READY, h_t, h_i, h_from, 0, 0)
+     :: else ->
+        /* same-task conflict: a re-recruit beats a fresh auction, then the lower id (costs equal) */
+        if
+        :: a_t[h_i] == h_t && !a_awarding[h_i] && (h_mem != 0 || h_from < h_i) && a_keep[h_i] == 0 ->
+           broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
+        :: else -> skip
+        fi;
+        if
+        :: cur_t[h_i] == NONE && a_t[h_i] == NONE && !has(h_mem, h_i) -> send(BID, h_t, h_i, h_from, 0, h_aid)
+        :: else -> skip
+        fi
+     fi
+  :: h_kind == BID ->
+     if
+     :: a_t[h_i] == h_t && a_id[h_i] == h_aid && !a_awarding[h_i] -> a_bids[h_i] = a_bids[h_i] | bit(h_from)
+     :: else -> skip
+     fi
+  :: h_kind == AWARD ->
+     heard[h_i * NT + h_t] = heard[h_i * NT + h_t] & ~bit(h_from);
+     coal[h_i * NT + h_t] = h_mem; aw_from[h_i * NT + h_t] = h_from; aw_aid[h_i * NT + h_t] = h_aid;
+     if
+     :: !has(h_mem, h_i) ->
+        /* replaced, or awarded elsewhere */
+        if
+        :: cur_t[h_i] == h_t && cur_auc[h_i] == h_from && cur_aid[h_i] == h_aid && !cur_started[h_i] -> drop_commitment(h_i)
+        :: else -> skip
+        fi;
+        if
+        :: a_t[h_i] == h_t && !a_awarding[h_i] && a_keep[h_i] == 0 -> broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
+        :: else -> skip
+        fi
+     :: else ->
+        if
+        :: cur_t[h_i] == h_t && (cur_auc[h_i] == h_from || cur_lead[h_i] == h_from) ->
+           cur_mem[h_i] = h_mem; send(ACCEPT, h_t, h_i, h_from, 0, h_aid)
+        :: else ->
+           if
+           :: a_t[h_i] == h_t && !a_awarding[h_i] && a_keep[h_i] == 0 -> broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
+           :: else -> skip
+           fi;
+           if
+           :: cur_t[h_i] == NONE && a_t[h_i] == NONE -> commit(h_i, h_t, h_from, h_aid, h_mem); send(ACCEPT, h_t, h_i, h_from, 0, h_aid)
+           :: else -> send(DECLINE, h_t, h_i, h_from, 0, h_aid)
+           fi
+        fi
+     fi
+  :: h_kind == ACCEPT || h_kind == DECLINE ->
+     if
+     :: a_t[h_i] == h_t && a_id[h_i] == h_aid && a_awarding[h_i] && has(a_mem[h_i], h_from) ->
+        if
+        :: h_kind == ACCEPT ->
+           a_acc[h_i] = a_acc[h_i] | bit(h_from);
+           if :: a_acc[h_i] == a_mem[h_i] -> formed(h_i) :: else -> skip fi
+        :: else ->
+           a_mem[h_i] = a_mem[h_i] & ~bit(h_from); a_declined[h_i] = a_declined[h_i] | bit(h_from);
+           pick_members(h_i, h_t, reqno[h_t] - count(a_mem[h_i]), a_bids[h_i] & ~a_mem[h_i] & ~a_declined[h_i] & ~presumed[h_i], more_);
+           if
+           :: count(a_mem[h_i]) + count(more_) < reqno[h_t] ->
+              broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]);
+              if
+              :: cur_t[h_i] == h_t && cur_auc[h_i] == h_i && a_keep[h_i] == 0 -> drop_commitment(h_i)
+              :: else -> skip
+              fi;
+              end_auction(h_i)
+           :: else ->
+              a_mem[h_i] = a_mem[h_i] | more_;
+              if :: cur_t[h_i] == h_t -> cur_mem[h_i] = a_mem[h_i] :: else -> skip fi;
+              broadcast(AWARD, h_t, h_i, a_mem[h_i], a_id[h_i]);
+              if :: a_acc[h_i] == a_mem[h_i] -> formed(h_i) :: else -> skip fi
+           fi;
+           more_ = 0
+        fi
+     :: else -> skip
+     fi
+  :: h_kind == READY ->
+     if
+     :: cur_t[h_i] == h_t && cur_lead[h_i] == h_i && has(cur_mem[h_i], h_from) -> cur_ready[h_i] = cur_ready[h_i] | bit(h_from)
+     :: else -> skip
+     fi
+  :: h_kind == START ->
+     coal[h_i * NT + h_t] = h_mem;
+     if
+     :: cur_t[h_i] == h_t && cur_lead[h_i] == h_from -> cur_started[h_i] = true; cur_mem[h_i] = h_mem
+     :: else -> skip
+     fi
+  :: h_kind == STOP ->
+     if
+     :: cur_t[h_i] == h_t && cur_lead[h_i] == h_from -> drop_commitment(h_i); coal[h_i * NT + h_t] = 0
+     :: cur_t[h_i] != h_t && has(coal[h_i * NT + h_t], h_from) -> coal[h_i * NT + h_t] = 0
+     :: else -> skip
+     fi
+  :: h_kind == STATUS ->
+     /* Agent::on_status: the achieved list (in aid), then the sender's commitment */
+     known_ach[h_i] = known_ach[h_i] | h_aid;
+     if :: has(h_aid, 0) -> status_achieved(h_i, 0) :: else -> skip fi;
+     if :: has(h_aid, 1) -> status_achieved(h_i, 1) :: else -> skip fi;
+     if
+     :: h_t != NONE && !has(known_ach[h_i], h_t) ->
+        if
+        :: cur_t[h_i] == h_t && !has(cur_mem[h_i], h_from) && !has(h_mem, h_i) && h_mem != 0 && cur_lead[h_i] == h_i ->
+           /* two coalitions hold the task: the one with the lower lowest member goes on (costs equal) */
+           if
+           :: lowest(h_mem) < lowest(cur_mem[h_i]) ->
+              if :: cur_started[h_i] -> assert(!ach_emitted[h_t]) :: else -> skip fi;   /* final */
+              printf("r%d stops T%d: duplicate of r%d's coalition\n", h_i, h_t, h_from);
+              broadcast(STOP, h_t, h_i, cur_mem[h_i], 0);
+              drop_commitment(h_i);
+              if :: a_t[h_i] == h_t -> end_auction(h_i) :: else -> skip fi;
+              coal[h_i * NT + h_t] = h_mem
+           :: else -> skip
+           fi
+        :: else ->
+           if
+           :: a_t[h_i] == h_t && a_keep[h_i] == 0 && !a_awarding[h_i] ->
+              broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
+           :: else -> skip
+           fi;
+           if :: coal[h_i * NT + h_t] == 0 && cur_t[h_i] != h_t -> coal[h_i * NT + h_t] = h_mem :: else -> skip fi
+        fi
+     :: else -> skip
+     fi
+  :: h_kind == ACHIEVED ->
+     known_ach[h_i] = known_ach[h_i] | bit(h_t);
+     heard[h_i * NT + h_t] = 0;
+     if :: cur_t[h_i] == h_t -> drop_commitment(h_i) :: else -> skip fi;
+     if :: a_t[h_i] == h_t -> end_auction(h_i) :: else -> skip fi
+  :: h_kind == CANCEL ->
+     heard[h_i * NT + h_t] = heard[h_i * NT + h_t] & ~bit(h_from);
+     if
+     :: cur_t[h_i] == h_t && cur_auc[h_i] == h_from && cur_aid[h_i] == h_aid && !cur_started[h_i] -> drop_commitment(h_i)
+     :: else -> skip
+     fi;
+     /* the coalition its Award announced is void (a re-recruit's Cancel leaves the kept one) */
+     if
+     :: (aw_from[h_i * NT + h_t] == h_from && aw_aid[h_i * NT + h_t] == h_aid) || has(coal[h_i * NT + h_t], h_from) ->
+        if
+        :: h_mem != 0 -> coal[h_i * NT + h_t] = h_mem
+        :: h_mem == 0 && cur_t[h_i] != h_t -> coal[h_i * NT + h_t] = 0
+        :: else -> skip
+        fi
+     :: else -> skip
+     fi
+  fi
+  fi
+}
+
+/* The radio: delivers any message in flight (rotating the queue reorders) or loses one, each
+ * within its budget. A message to a crashed robot is lost. */
+active proctype Radio() {
+  mtype kind; byte t, from, to, mem, aid;
+  do
+  :: atomic { nempty(net) -> net?kind, t, from, to, mem, aid;
+       if
+       :: true -> printf("  %e r%d -> r%d T%d members %d auction %d\n", kind, from, to, t, mem, aid);
+          if :: !crashed[to] -> handle(to, kind, t, from, mem, aid) :: else -> skip fi
+       :: budget_loss > 0 -> budget_loss--; printf("  lost: %e r%d -> r%d T%d\n", kind, from, to, t)
+       /* a later message overtakes this one; one sender's messages to one receiver keep their
+        * order (every transport keeps it, docs/protocol.md), so only across pairs */
+       :: budget_reorder > 0 && nfull(net) && !(net ?? [_, _, eval(from), eval(to), _, _]) ->
+          budget_reorder--; net!kind, t, from, to, mem, aid
+       fi;
+       kind = 0; t = 0; from = 0; to = 0; mem = 0; aid = 0 }
+  od
+}
+
+/* One robot's own steps: the decisions of its tick and heartbeat. */
+proctype Robot(byte i) {
+  byte t, chosen, k;
+  do
+  /* DPTSS chose t: announce it (Agent::decide -> open_auction) */
+  :: atomic { !crashed[i] && cur_t[i] == NONE && a_t[i] == NONE && aidc[i] < MAXAUC ->
+       if :: t = 0 :: t = 1 fi;
+       if
+       :: !has(known_ach[i], t) && heard[i * NT + t] == 0 && coal[i * NT + t] == 0 ->   /* open, no auction heard */
+          aidc[i]++; a_t[i] = t; a_id[i] = aidc[i]; a_bids[i] = 0; a_keep[i] = 0; a_declined[i] = 0;
+          a_awarding[i] = false;
+          printf("r%d announces T%d (auction %d)\n", i, t, a_id[i]);
+          broadcast(ANNOUNCE, t, i, 0, a_id[i])
+       :: else -> skip
+       fi; t = 0 }
+  /* The auction's deadline: award the best bids and self, or cancel (Agent::close_auction) */
+  /* The deadline exceeds the radio's worst delay: every announce and bid sent to i before
+   * it has arrived or is lost (docs/allocation.md, auction windows). */
+  :: atomic { !crashed[i] && a_t[i] != NONE && !a_awarding[i] && !inbound(i, ANNOUNCE) && !inbound(i, BID) ->
+       t = a_t[i];
+       k = a_bids[i] & ~presumed[i] & ~a_keep[i];
+       if :: a_keep[i] == 0 && cur_t[i] == NONE -> k = k | bit(i) :: else -> skip fi;
+       pick_members(i, t, reqno[t] - count(a_keep[i]), k, chosen);
+       if
+       :: count(a_keep[i]) + count(chosen) < reqno[t] ->
+          broadcast(CANCEL, t, i, 0, a_id[i]); end_auction(i)
+       :: else ->
+          a_awarding[i] = true; a_mem[i] = a_keep[i] | chosen; a_acc[i] = a_keep[i];
+          printf("r%d awards T%d (auction %d) to members %d\n", i, t, a_id[i], a_mem[i]);
+          if
+          :: has(chosen, i) -> a_acc[i] = a_acc[i] | bit(i); commit(i, t, i, a_id[i], a_mem[i])
+          :: else -> skip
+          fi;
+          if :: cur_t[i] == t && cur_lead[i] == i -> cur_mem[i] = a_mem[i] :: else -> skip fi;
+          coal[i * NT + t] = a_mem[i];
+          broadcast(AWARD, t, i, a_mem[i], a_id[i]);
+          if :: a_acc[i] == a_mem[i] -> formed(i) :: else -> skip fi
+       fi;
+       t = 0; chosen = 0; k = 0 }
+  /* A heartbeat's Status: position aside, the commitment and every task known achieved */
+  :: atomic { !crashed[i] && budget_status > 0 ->
+       budget_status--;
+       if
+       :: cur_t[i] != NONE -> broadcast(STATUS, cur_t[i], i, cur_mem[i], known_ach[i])
+       :: else -> broadcast(STATUS, NONE, i, 0, known_ach[i])
+       fi }
+  /* Heartbeat retransmissions: an unanswered Award, a Ready not followed by Start */
+  :: atomic { !crashed[i] && budget_retx > 0 && a_t[i] != NONE && a_awarding[i] ->
+       budget_retx--; broadcast(AWARD, a_t[i], i, a_mem[i], a_id[i]) }
+  :: atomic { !crashed[i] && budget_retx > 0 && cur_t[i] != NONE && !cur_started[i] && cur_lead[i] != i ->
+       budget_retx--; send(READY, cur_t[i], i, cur_lead[i], 0, 0) }
+  /* The leader starts once every member is ready and nobody is being recruited (maybe_start) */
+  :: atomic { !crashed[i] && cur_t[i] != NONE && cur_lead[i] == i && !cur_started[i] && a_t[i] != cur_t[i] &&
+              count(cur_mem[i]) >= reqno[cur_t[i]] && (cur_ready[i] & cur_mem[i]) == cur_mem[i] ->
+       assert(!ach_emitted[cur_t[i]]);                              /* final */
+       assert((cur_mem[i] & presumed[i]) == 0);                     /* short */
+       k = 0;
+       for (k : 0 .. NR - 1) {                                      /* agreed */
+         if
+         :: has(cur_mem[i], k) && !crashed[k] -> assert(cur_t[k] == cur_t[i] && cur_lead[k] == i)
+         :: else -> skip
+         fi
+       };
+       k = 0;
+       cur_started[i] = true;
+       printf("r%d starts T%d with members %d\n", i, cur_t[i], cur_mem[i]);
+       broadcast(START, cur_t[i], i, cur_mem[i], 0) }
+  /* The leader's execution ends: achieved. A task lasts longer than failure_timeout, so a
+   * member that crashed during it has been presumed failed by then (the guard). */
+  :: atomic { !crashed[i] && cur_t[i] != NONE && cur_lead[i] == i && cur_started[i] &&
+              (cur_mem[i] & crashed_set & ~presumed[i]) == 0 ->
+       assert(!ach_emitted[cur_t[i]]);                              /* final */
+       assert(count(cur_mem[i]) >= reqno[cur_t[i]]);                /* short */
+       assert((cur_mem[i] & crashed_set) == 0);                     /* credited */
+       ach_emitted[cur_t[i]] = true;
+       printf("r%d achieves T%d with members %d\n", i, cur_t[i], cur_mem[i]);
+       known_ach[i] = known_ach[i] | bit(cur_t[i]);
+       broadcast(ACHIEVED, cur_t[i], i, cur_mem[i], 0);
+       if :: a_t[i] == cur_t[i] -> end_auction(i) :: else -> skip fi;
+       drop_commitment(i) }
+  /* An auction heard whose end never arrived is forgotten after failure_timeout, which is
+   * longer than an auction lasts plus the radio's delay: by then the auction is over (or its
+   * auctioneer crashed) and everything it sent about it has arrived or is lost. */
+  :: atomic { !crashed[i] ->
+       if :: t = 0 :: t = 1 fi;
+       if :: k = 0 :: k = 1 :: k = 2 fi;
+       if
+       :: has(heard[i * NT + t], k) && (a_t[k] != t || crashed[k]) && !(net ?? [_, eval(t), eval(k), eval(i), _, _]) ->
+          heard[i * NT + t] = heard[i * NT + t] & ~bit(k)
+       :: else -> skip
+       fi; t = 0; k = 0 }
+  /* A crash: the robot stops for good */
+  :: atomic { !crashed[i] && budget_crash > 0 -> budget_crash--; crashed[i] = true; printf("r%d crashes\n", i); crashed_set = crashed_set | bit(i) }
+  /* Failure detection: silence for failure_timeout (Agent::check_timeouts). The failure
+   * timeout exceeds the radio's worst delay, so only a crashed robot is presumed failed, and
+   * only once everything it sent before crashing has arrived or is lost. */
+  :: atomic { !crashed[i] ->
+       if
+       :: k = 0 :: k = 1 :: k = 2
+       fi;
+       if
+       :: k != i && crashed[k] && !has(presumed[i], k) && !(net ?? [_, _, eval(k), eval(i), _, _]) -> presumed[i] = presumed[i] | bit(k); printf("r%d presumes r%d failed\n", i, k);
+          heard[i * NT] = heard[i * NT] & ~bit(k); heard[i * NT + 1] = heard[i * NT + 1] & ~bit(k);
+          coal[i * NT] = coal[i * NT] & ~bit(k); coal[i * NT + 1] = coal[i * NT + 1] & ~bit(k);
+          lost_member(i, k)
+       :: else -> skip
+       fi; k = 0 }
+  od
+}
+
+init {
+  byte i;
+  atomic {
+    reqno[0] = 1; reqno[1] = 2;
+    for (i : 0 .. NR - 1) {
+      drop_commitment(i); end_auction(i); aidc[i] = 0; known_ach[i] = 0; presumed[i] = 0; crashed[i] = false;
+      heard[i * NT] = 0; heard[i * NT + 1] = 0; coal[i * NT] = 0; coal[i * NT + 1] = 0;
+      aw_from[i * NT] = NONE; aw_from[i * NT + 1] = NONE
+    };
+    run Robot(0); run Robot(1); run Robot(2)
+  }
+}

@@ -3,6 +3,9 @@
 // (dptss and, in the same run, the greedy baseline) and prints the makespans' deviation from the
 // proven optima, and the wall time. docs/psplib.md explains the figures.
 #include "command.hpp"
+#include "parallel.hpp"
+#include "progress_line.hpp"
+#include "split_list.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/psplib/conversion.hpp>
@@ -10,16 +13,13 @@
 #include <demir/sim/runner.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 namespace {
 
@@ -123,20 +123,6 @@ std::vector<Outcome> run_instance(const fs::path& file, const std::vector<std::s
   return out;
 }
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (const char c : s + ",") {
-    if (c != ',') {
-      cur += c;
-    } else if (!cur.empty()) {
-      out.push_back(cur);
-      cur.clear();
-    }
-  }
-  return out;
-}
-
 std::function<int()> setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Benchmarks of allocation quality against known optima");
   cmd->require_subcommand(1);
@@ -167,7 +153,7 @@ std::function<int()> setup(CLI::App& app) {
     if (*jobs < 1 || *jobs > 256) throw demir::InputError("--jobs must be 1 to 256");
     if (!(*time_step > 0)) throw demir::InputError("--time-step must be > 0 s");
     if (*traffic != "lean" && *traffic != "legacy") throw demir::InputError("--traffic: expected lean or legacy");
-    const auto names = split_list(*policies);
+    const auto names = demir::cli::split_list(*policies);
     if (names.empty()) throw demir::InputError("--policies: expected at least one of dptss, greedy, random");
     for (const auto& p : names)
       if (p != "dptss" && p != "greedy" && p != "random")
@@ -192,27 +178,21 @@ std::function<int()> setup(CLI::App& app) {
     const auto files = spread(eligible, *limit);
     const auto optimum = demir::psplib::OptimumTable::parse_file(optimum_file->empty() ? find_optimum(*dir).string() : *optimum_file);
 
-    const auto& work = files;
-    std::vector<Outcome> results(work.size() * names.size());  // instance-major, policies in order
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex print;
+    std::vector<Outcome> results(files.size() * names.size());  // instance-major, policies in order
+    std::size_t done = 0;
+    demir::cli::ProgressLine progress;
     const auto t0 = std::chrono::steady_clock::now();
-    auto worker = [&] {
-      demir::PluginLoader loader;  // one per thread: runs share nothing
-      for (std::size_t i; (i = next++) < work.size();) {
-        auto got = run_instance(work[i], names, optimum, loader, *time_step, *seed, *traffic);
-        std::move(got.begin(), got.end(), results.begin() + static_cast<std::ptrdiff_t>(i * names.size()));
-        const std::lock_guard<std::mutex> lock(print);
-        done += names.size();
-        std::cerr << "\r" << done << "/" << results.size() << " runs" << std::flush;
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < *jobs; ++t) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
+    demir::cli::run_parallel(
+        files.size(), *jobs,
+        [&](std::size_t i, demir::PluginLoader& loader) {
+          auto got = run_instance(files[i], names, optimum, loader, *time_step, *seed, *traffic);
+          std::move(got.begin(), got.end(), results.begin() + static_cast<std::ptrdiff_t>(i * names.size()));
+        },
+        [&](std::size_t) {
+          done += names.size();
+          progress.show(std::to_string(done) + "/" + std::to_string(results.size()) + " runs", done == results.size());
+        });
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "\n";
 
     if (!csv->empty()) {
       std::ofstream out(*csv);

@@ -1,5 +1,5 @@
-# Helpers shared by the test suites: the run-invariant checker and a minimal execution context.
-add_library(demir_test_support STATIC invariants.cpp world_context.cpp)
+# Helpers shared by the test suites (the run-invariant checker itself is in the kernel, demir/check/).
+add_library(demir_test_support STATIC world_context.cpp)
 target_include_directories(demir_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(demir_test_support PUBLIC demir::demir PRIVATE nlohmann_json::nlohmann_json)
 demir_warnings(demir_test_support)

@@ -1,42 +1,11 @@
 #pragma once
-// The run-invariant checker: reads a run's events.jsonl (docs/events.md) and checks what every
-// correct allocation must satisfy, whatever the algorithm, world or transport:
-//   precedence    no task starts before all its predecessors are achieved
-//   exclusive     no robot is in two tasks (or twice in one) at once
-//   slots         each starting coalition can be matched to the task's slots by capability
-//   duplicate     no task is executed by two coalitions at once for longer than a window
-//   completion    when the run reports `achieved`, every task was achieved (and vice versa)
-//   final         nothing achieved is lost: no start, stop, failure or second achievement after it
-//   format        lines that are not events, unknown tasks or robots, time going backwards
-// `#include "support/invariants.hpp"`, link `demir_test_support`.
-#include <demir/mission/mission.hpp>
-#include <demir/mission/team.hpp>
-
-#include <istream>
-#include <string>
-#include <vector>
+// The run-invariant checker is product code (demir/check/invariants.hpp, in libdemir): the
+// tests keep their names for it.
+#include <demir/check/invariants.hpp>
 
 namespace demir::test {
-
-struct Violation {
-  int line{0};            // 1-based line of events.jsonl where it shows; 0 = at the end of the log
-  std::string invariant;  // one of the names above
-  std::string message;
-};
-
-struct InvariantOptions {
-  // s; two coalitions on one task are tolerated this long (the time a conflict takes to resolve).
-  double duplicate_window{1.0};
-};
-
-// Checks a log; never throws on bad content (it is reported as `format` violations). Throws
-// std::runtime_error only when the file cannot be opened.
-std::vector<Violation> check_invariants(const std::string& events_path, const Mission& mission, const Team& team,
-                                        const InvariantOptions& options = {});
-std::vector<Violation> check_invariants(std::istream& events, const Mission& mission, const Team& team,
-                                        const InvariantOptions& options = {});
-
-// "events.jsonl:12: [precedence] task b started before a was achieved", one per line.
-std::string format_violations(const std::vector<Violation>& violations, const std::string& file = "events.jsonl");
-
+using check::check_invariants;
+using check::format_violations;
+using check::InvariantOptions;
+using check::Violation;
 }  // namespace demir::test

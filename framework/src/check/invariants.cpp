@@ -1,4 +1,4 @@
-#include "support/invariants.hpp"
+#include <demir/check/invariants.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace demir::test {
+namespace demir::check {
 
 namespace {
 
@@ -285,4 +285,4 @@ std::string format_violations(const std::vector<Violation>& violations, const st
   return out;
 }
 
-}  // namespace demir::test
+}  // namespace demir::check

@@ -34,9 +34,9 @@ RunOutcome checked_run(const RunSpec& spec, const std::filesystem::path& dir, Pl
     out.tasks_achieved = r.tasks_achieved;
     out.messages = r.transport.sent;
 
+    // The checker's default windows, as every test's run is checked with them.
     const auto events = dir / "events.jsonl";
-    for (const auto& v : check::check_invariants(events.string(), cfg.mission, cfg.team,
-                                                 check::InvariantOptions{} /*PRE-RADIO*/))
+    for (const auto& v : check::check_invariants(events.string(), cfg.mission, cfg.team, check::InvariantOptions{}))
       out.violations.push_back(v.invariant + ": events.jsonl:" + std::to_string(v.line) + ": " + v.message);
 
     std::map<std::string, std::vector<std::string>> type_caps;

@@ -57,7 +57,7 @@ TEST(EndpointSeam, RecordingEndpointsGiveTheSameRunAsLocalAgents) {
   demir::sim::RunOptions plain;
   plain.out_dir = demir::test::out_dir("seam_local");
   plain.deterministic_summary = true;
-  const auto a = demir::sim::run(cfg, plain, demir::test::sim_loader());
+  const auto a = demir::test::run_and_check(cfg, plain, demir::test::sim_loader(), plain.out_dir);
 
   Calls calls;
   demir::sim::RunOptions seam = plain;
@@ -66,7 +66,7 @@ TEST(EndpointSeam, RecordingEndpointsGiveTheSameRunAsLocalAgents) {
     calls.starts[setup.spec.id] = setup.spec.start.value();
     return std::make_unique<Recording>(std::move(setup), calls);
   };
-  const auto b = demir::sim::run(cfg, seam, demir::test::sim_loader());
+  const auto b = demir::test::run_and_check(cfg, seam, demir::test::sim_loader(), seam.out_dir);
 
   ASSERT_TRUE(a.achieved) << a.reason;
   EXPECT_TRUE(b.achieved) << b.reason;

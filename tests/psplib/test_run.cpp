@@ -2,7 +2,7 @@
 // both selection policies: achieved, no schedule shorter than the proven optimum, no broken
 // invariant, and the same events for the same seed.
 #include "data_files.hpp"
-#include "support/invariants.hpp"
+#include "support/checked_run.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/psplib/conversion.hpp>
@@ -28,10 +28,9 @@ demir::RunConfig config_for(const std::string& instance, const std::string& sele
 
 demir::sim::RunResult run(const demir::RunConfig& cfg, const std::filesystem::path& out) {
   demir::sim::RunOptions opt;
-  opt.out_dir = out;
   opt.deterministic_summary = true;
   demir::PluginLoader loader;
-  return demir::sim::run(cfg, opt, loader);
+  return demir::test::run_and_check(cfg, opt, loader, out);
 }
 
 class PsplibRun : public ::testing::TestWithParam<std::string> {};
@@ -47,8 +46,6 @@ TEST_P(PsplibRun, J301_1ValidScheduleNoShorterThanTheOptimum) {
   // The optimum is proven: a shorter makespan would mean a broken precedence or resource limit.
   EXPECT_GE(r.completion_time, 43.0 - 1e-6);
   EXPECT_LT(r.completion_time, 2.0 * 43.0);  // list scheduling stays far within twice the optimum here
-  const auto violations = demir::test::check_invariants((out / "events.jsonl").string(), cfg.mission, cfg.team);
-  EXPECT_TRUE(violations.empty()) << demir::test::format_violations(violations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, PsplibRun, ::testing::Values("dptss", "greedy"));
@@ -115,8 +112,8 @@ TEST(PsplibRunConfig, DirectConfigEqualsItsYaml) {
       demir::sim::RunOptions ro;
       ro.deterministic_summary = true;
       demir::PluginLoader loader;
-      const auto x = demir::sim::run(direct, ro, loader);
-      const auto y = demir::sim::run(read, ro, loader);
+      const auto x = demir::test::run_and_check(direct, ro, loader, demir::test::test_out_dir("direct_" + name + traffic));
+      const auto y = demir::test::run_and_check(read, ro, loader, demir::test::test_out_dir("read_" + name + traffic));
       ASSERT_TRUE(x.achieved) << x.reason;
       EXPECT_EQ(x.completion_time, y.completion_time);
       EXPECT_EQ(x.transport.sent, y.transport.sent);

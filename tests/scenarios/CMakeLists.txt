@@ -1,6 +1,6 @@
 # The paper's scenarios end to end through the runner (configs/paper_fig*.yaml).
 add_executable(demir_scenario_tests test_paper_scenarios.cpp)
-target_link_libraries(demir_scenario_tests PRIVATE demir::demir GTest::gtest_main)
+target_link_libraries(demir_scenario_tests PRIVATE demir_test_support demir::demir GTest::gtest_main)
 target_compile_definitions(demir_scenario_tests PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 demir_warnings(demir_scenario_tests)
 foreach(p IN ITEMS pickup deliver push inspect time_to_reach time_to_transport box2d ode ideal zmq_radio gpr)

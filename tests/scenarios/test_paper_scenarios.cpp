@@ -1,5 +1,7 @@
 // The paper's scenarios (configs/paper_fig*.yaml) run end to end with the runner on box2d and
 // ode (each skipped with a message when its plugin is not built): achieved, and the constraints the figures show hold in the event log.
+#include "support/checked_run.hpp"
+
 #include <demir/config/run_config.hpp>
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/runner.hpp>
@@ -7,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <tuple>
 
 namespace {
@@ -20,7 +23,7 @@ struct Scenario : ::testing::TestWithParam<std::string> {
     config.world.id = GetParam();
     demir::sim::RunOptions options;
     options.deterministic_summary = true;
-    return demir::sim::run(config, options, loader);
+    return demir::test::run_and_check(config, options, loader, demir::test::test_out_dir(name));
   }
   [[nodiscard]] bool skip() {
     demir::PluginLoader loader;
@@ -88,7 +91,7 @@ TEST_P(Fig1, TwentyItemsDeliveredToTheCentre) {
   config.seed = static_cast<std::uint64_t>(seed);
   demir::sim::RunOptions options;
   options.deterministic_summary = true;
-  const auto r = demir::sim::run(config, options, loader);
+  const auto r = demir::test::run_and_check(config, options, loader, demir::test::test_out_dir("fig1"));
   ASSERT_TRUE(r.achieved) << r.reason << " (" << r.tasks_achieved << " of " << r.tasks_total << ")";
   EXPECT_EQ(r.tasks_achieved, 20u);
   for (const auto& e : r.events)

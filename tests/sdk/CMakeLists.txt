@@ -76,7 +76,7 @@ set(example_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/example_plugins)
 demir_add_plugin(example_recharge SOURCES ${PROJECT_SOURCE_DIR}/examples/recharge_task/recharge.cpp NO_INSTALL
                  OUTPUT_DIRECTORY ${example_plugin_dir})
 add_executable(test_capacity test_capacity.cpp)
-target_link_libraries(test_capacity PRIVATE demir::demir GTest::gtest_main)
+target_link_libraries(test_capacity PRIVATE demir_test_support demir::demir GTest::gtest_main)
 target_compile_definitions(test_capacity PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEMIR_EXAMPLE_PLUGIN_DIR="${example_plugin_dir}" DEMIR_CAPACITY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/capacity")
 demir_warnings(test_capacity)

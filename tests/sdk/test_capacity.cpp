@@ -2,6 +2,8 @@
 // reqcs when its share is done, stops taking (selecting, bidding for) tasks it cannot afford,
 // and takes them again once a `recharge` task (examples/recharge_task, built here) gives the
 // capacity back through Progress::capacity_delta.
+#include "support/checked_run.hpp"
+
 #include <demir/config/run_config.hpp>
 #include <demir/execution/world_execution_context.hpp>
 #include <demir/sim/runner.hpp>
@@ -56,7 +58,7 @@ int count(const demir::sim::RunResult& r, const std::string& type, const std::st
 
 TEST(Capacity, ARobotThatRanOutRechargesAndThenTakesTheRest) {
   demir::sim::RunOptions opt;
-  const auto r = demir::sim::run(config("recharge_between", kWorks + kCharge), opt, loader());
+  const auto r = demir::test::run_and_check(config("recharge_between", kWorks + kCharge), opt, loader(), demir::test::test_out_dir("run"));
   ASSERT_TRUE(r.achieved) << r.reason;
   std::vector<std::pair<double, std::string>> done;
   for (const auto& t : {"w1", "w2", "w3", "charge"}) done.emplace_back(first(r, "task_achieved", t), t);
@@ -71,7 +73,7 @@ TEST(Capacity, ARobotThatRanOutRechargesAndThenTakesTheRest) {
 
 TEST(Capacity, WithoutARechargeTheTaskItCannotAffordIsNeverTaken) {
   demir::sim::RunOptions opt;
-  const auto r = demir::sim::run(config("no_recharge", kWorks, 60), opt, loader());
+  const auto r = demir::test::run_and_check(config("no_recharge", kWorks, 60), opt, loader(), demir::test::test_out_dir("run"));
   EXPECT_FALSE(r.achieved);
   EXPECT_EQ(r.tasks_achieved, 2u);
   int started = 0;
@@ -82,7 +84,7 @@ TEST(Capacity, WithoutARechargeTheTaskItCannotAffordIsNeverTaken) {
 TEST(Capacity, TheExampleMissionIsAchievedWithinEachRobotsCharge) {
   const auto cfg = demir::load_run_config(DEMIR_SOURCE_DIR "/examples/recharge_task/config.yaml");
   demir::sim::RunOptions opt;
-  const auto r = demir::sim::run(cfg, opt, loader());
+  const auto r = demir::test::run_and_check(cfg, opt, loader(), demir::test::test_out_dir("run"));
   ASSERT_TRUE(r.achieved) << r.reason;
   // Replay each robot's charge from the events: it never begins a work it cannot afford.
   std::map<std::string, double> charge;

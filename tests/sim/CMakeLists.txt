@@ -3,7 +3,7 @@
 set(sim_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_dir} NO_INSTALL)
 
-add_executable(test_sim test_end_to_end.cpp test_staffing_runs.cpp test_contingencies.cpp test_cli_run.cpp test_cancelled_auction.cpp test_join.cpp test_failures_config.cpp test_same_instant.cpp)
+add_executable(test_sim test_end_to_end.cpp test_staffing_runs.cpp test_contingencies.cpp test_cli_run.cpp test_cancelled_auction.cpp test_join.cpp test_failures_config.cpp test_same_instant.cpp test_radio_grid.cpp test_failure_credit.cpp)
 target_link_libraries(test_sim PRIVATE demir::demir demir_test_support GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_sim PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -21,3 +21,15 @@ if(cli_allocator STREQUAL "mimalloc")
   set_tests_properties(cli.VersionNamesTheAllocatorServingMalloc PROPERTIES
     PASS_REGULAR_EXPRESSION "allocator: mimalloc [0-9]+\\.[0-9]+\\.[0-9]+\\)")
 endif()
+
+# The reliability sweep (docs/reliability.md): not a test, a tool the docs' table comes from.
+add_executable(demir_radio_sweep radio_sweep.cpp)
+target_link_libraries(demir_radio_sweep PRIVATE demir::demir demir_test_support)
+target_include_directories(demir_radio_sweep PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+demir_warnings(demir_radio_sweep)
+foreach(p IN ITEMS kinematic abstract box2d ode work pickup deliver push inspect locate clean travel_time time_to_reach
+               time_to_transport zmq_radio gpr)
+  if(TARGET ${p})
+    add_dependencies(demir_radio_sweep ${p})
+  endif()
+endforeach()

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers for runner tests: load a run config, run it into a fresh folder, read what it wrote.
-#include "support/invariants.hpp"
+#include "support/checked_run.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/sim/runner.hpp>
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace demir::test {
@@ -47,16 +48,11 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// Runs into a fresh folder and checks every invariant (support/checked_run.hpp).
 inline sim::RunResult run_checked(const RunConfig& cfg, sim::RunOptions opt, const std::string& name,
-                                  double duplicate_window = 1.0) {
-  opt.out_dir = out_dir(name);
+                                  std::optional<double> duplicate_window = std::nullopt) {
   opt.deterministic_summary = true;
-  auto r = sim::run(cfg, opt, sim_loader());
-  InvariantOptions io;
-  io.duplicate_window = duplicate_window;
-  const auto v = check_invariants((opt.out_dir / "events.jsonl").string(), cfg.mission, cfg.team, io);
-  EXPECT_TRUE(v.empty()) << format_violations(v, (opt.out_dir / "events.jsonl").string());
-  return r;
+  return run_and_check(cfg, std::move(opt), sim_loader(), out_dir(name), duplicate_window);
 }
 
 inline std::vector<agent::Event> of_type(const sim::RunResult& r, const std::string& type, const std::string& task = "") {

@@ -57,7 +57,7 @@ TEST(EndToEnd, SummaryHasTheDocumentedFields) {
   const auto cfg = warmup();
   sim::RunOptions opt;
   opt.out_dir = out_dir("summary_fields");
-  const auto r = sim::run(cfg, opt, sim_loader());
+  const auto r = run_and_check(cfg, opt, sim_loader(), opt.out_dir);
   const auto s = nlohmann::json::parse(slurp(opt.out_dir / "summary.json"));
   for (const char* k : {"achieved", "tasks_total", "tasks_achieved", "completion_time_s", "total_path_length_m",
                         "messages_sent", "bytes_sent", "seed", "robots", "decision_time_us"})

@@ -71,8 +71,7 @@ TEST(FailuresConfig, SectionGivesTheSameRunAsTheFlag) {
   EXPECT_EQ(events, slurp(with_flag / "events.jsonl"));
   EXPECT_EQ(slurp(with_section / "trajectories.csv"), slurp(with_flag / "trajectories.csv"));
   const auto cfg = load_run_config(DEMIR_SOURCE_DIR "/configs/warmup_failure.yaml");
-  const auto v = check_invariants((with_section / "events.jsonl").string(), cfg.mission, cfg.team);
-  EXPECT_TRUE(v.empty()) << format_violations(v);
+  expect_invariants(with_section / "events.jsonl", cfg, invariant_options(cfg, 0.0));  // the radio delivers at once
 }
 
 // --fail adds to the section: a second gripper lost makes the mission unachievable (exit 3).

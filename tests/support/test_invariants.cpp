@@ -151,6 +151,61 @@ TEST(Invariants, TwoCoalitionsLongerThanTheWindow) {
   EXPECT_TRUE(f.check(log, 2.0).empty());  // resolved within a 2 s window
 }
 
+TEST(Invariants, AFailedRobotIsNeverCredited) {
+  Fixture f;
+  // r4 fails while it works on b with r3; the coalition is stopped in time, but then achieves b
+  // with r4 still named.
+  const std::string log = R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r1"]}
+{"t":1,"type":"task_started","task":"b","robots":["r2","r4"]}
+{"t":2,"type":"robot_failed","robots":["r4"]}
+{"t":2.5,"type":"task_achieved","task":"b","robots":["r2","r4"]}
+)";
+  const auto v = f.check(log);
+  ASSERT_EQ(v.size(), 2u) << demir::test::format_violations(v);
+  EXPECT_EQ(v[0].invariant, "credited");
+  EXPECT_EQ(v[0].line, 5);
+  EXPECT_EQ(v[1].invariant, "short");  // and the coalition worked without it
+  // Within the grace (its confirmation was in flight when it failed) it may still be credited.
+  std::istringstream in(log);
+  demir::test::InvariantOptions o;
+  o.credit_grace = 0.5;
+  EXPECT_TRUE(check_invariants(in, f.mission, f.team, o).empty());
+}
+
+TEST(Invariants, ACoalitionShortOfItsSlotsStopsWithinTheDetectionWindow) {
+  Fixture f;
+  const std::string head = R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r1"]}
+{"t":1,"type":"task_started","task":"b","robots":["r2","r4"]}
+{"t":2,"type":"robot_failed","robots":["r4"]}
+)";
+  auto check = [&](const std::string& log, double window) {
+    std::istringstream in(log);
+    demir::test::InvariantOptions o;
+    o.detection_window = window;
+    return check_invariants(in, f.mission, f.team, o);
+  };
+  // Stopped 3 s after the failure: fine with a 5 s window, too late with a 2 s one.
+  const std::string stopped = head + R"({"t":5,"type":"task_stopped","task":"b","robots":["r2","r4"],"reason":"member lost: r4"}
+{"t":6,"type":"task_started","task":"b","robots":["r2","r1"]}
+)";
+  EXPECT_TRUE(check(stopped, 5.0).empty()) << demir::test::format_violations(check(stopped, 5.0));
+  expect_one(check(stopped, 2.0), "short", 5);
+  // Never stopped: reported once, at the first event past the window.
+  const std::string never = head + R"({"t":3,"type":"auction_opened","task":"c","robots":["r1"],"reqno":1,"cost":1}
+{"t":9,"type":"auction_opened","task":"c","robots":["r1"],"reqno":1,"cost":1}
+{"t":10,"type":"auction_opened","task":"c","robots":["r1"],"reqno":1,"cost":1}
+)";
+  expect_one(check(never, 5.0), "short", 6);
+  // A robot failing outside every coalition leaves none short.
+  std::istringstream in(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":1,"type":"robot_failed","robots":["r2"]}
+{"t":9,"type":"task_achieved","task":"a","robots":["r1"]}
+)");
+  EXPECT_TRUE(check_invariants(in, f.mission, f.team).empty());
+}
+
 TEST(Invariants, ReportedAchievedWithTasksOpen) {
   Fixture f;
   expect_one(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}

@@ -46,7 +46,7 @@ endforeach()
 
 # The shipped configs run on zmq_radio and give the same run as `ideal`.
 add_executable(test_shipped_transport shipped_configs_test.cpp)
-target_link_libraries(test_shipped_transport PRIVATE demir::demir GTest::gtest_main)
+target_link_libraries(test_shipped_transport PRIVATE demir_test_support demir::demir GTest::gtest_main)
 target_compile_definitions(test_shipped_transport PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 demir_warnings(test_shipped_transport)
 # Every plugin a shipped config names, so this target alone is enough to run it.

@@ -1,6 +1,8 @@
 // The shipped configs (configs/*.yaml, examples/*/config.yaml) run on the ZeroMQ radio over
 // inproc (issue 7), with a range that covers their arena, no loss and no latency; and with those
 // settings the radio changes nothing: each run gives the events and message counts of `ideal`.
+#include "support/checked_run.hpp"
+
 #include <demir/config/run_config.hpp>
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/runner.hpp>
@@ -41,7 +43,8 @@ demir::sim::RunResult run(const demir::RunConfig& config) {
   demir::PluginLoader loader;
   demir::sim::RunOptions options;
   options.deterministic_summary = true;
-  return demir::sim::run(config, options, loader);
+  static int runs = 0;
+  return demir::test::run_and_check(config, options, loader, demir::test::test_out_dir(std::to_string(runs++)));
 }
 
 struct ShippedConfig : ::testing::TestWithParam<std::string> {

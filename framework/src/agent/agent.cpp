@@ -99,6 +99,7 @@ void Agent::emit(Event e, Outbox& out) {
 
 RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox& out) {
   now_ = now;
+  dt_ = dt;
   state_ = state;
   view_.set_now(now);
   view_.perceive(state);
@@ -141,13 +142,16 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
       beliefs_.task(c.task).reqno = p.reqno_needed;
       c.exec->mutable_task().slots = slots(c.task);
       if (c.leader == id()) recruit("reqno increased", out);
-    } else if (p.status == Progress::Status::achieved && c.started && c.leader == id()) {
-      // Only the leader's execution decides, so a coalition reports its task achieved once.
-      emit({.type = "task_achieved", .task = task(c.task).id, .robots = c.members}, out);
-      send("", protocol::Achieved{task(c.task).id, c.members}, out);
-      beliefs_.mark_achieved(c.task);
-      curcs = c.exec->complete_share();  // its reqcs is spent (docs/dptss.md, capacity)
-      finish_current(out);
+    } else if (p.status == Progress::Status::achieved && c.started) {
+      // The leader reports the task achieved once every member said its share is done, so a
+      // coalition reports it once, and never credits a member that failed before finishing.
+      if (c.leader == id()) {
+        c.done.insert(id());
+        maybe_achieve(out);
+      } else if (!c.done_sent) {
+        send(c.leader, protocol::Ready{task(c.task).id, c.leader, true}, out);
+        c.done_sent = true;
+      }
     } else if (p.in_place && !c.in_place) {
       c.in_place = true;
       if (c.leader == id()) {
@@ -244,6 +248,23 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
         else if constexpr (std::is_same_v<T, Status>) on_status(from, m.time, b, ids, out);
       },
       m.body);
+}
+
+// ---- timing -----------------------------------------------------------------------------
+
+// A message and its answer: the worst delivery delay each way, plus a tick each way (a message
+// is read at the first tick after it is due, and answered then).
+double Agent::round_trip() const {
+  const double d = setup_.delivery_delay;
+  return d > 0 ? 2.0 * (d + dt_) : 0.0;
+}
+
+// agent.auction_deadline when set; else, over a radio that delays, long enough for the announce
+// to reach every bidder and its bid to come back; else 0 (the quiet round closes it: with
+// instant delivery every bid is in by then).
+double Agent::auction_window() const {
+  if (setup_.config.auction_deadline > 0) return setup_.config.auction_deadline;
+  return round_trip();
 }
 
 // ---- costs and slots -------------------------------------------------------------------

@@ -30,8 +30,10 @@ void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
   a.task = t;
   a.reqno = beliefs_.task(t).reqno;
   a.own_cost = keep.empty() ? my_cost(t) : cost_from(t, state_.pose);
-  a.deadline = setup_.config.auction_deadline > 0 ? now_ + setup_.config.auction_deadline : 0.0;
+  const double window = auction_window();
+  a.deadline = window > 0 ? now_ + window : 0.0;
   a.keep = std::move(keep);
+  led_.insert(t);
   emit({.type = "auction_opened", .task = task(t).id, .robots = {id()}, .cost = a.own_cost, .reqno = a.reqno}, out);
   send("", protocol::Announce{task(t).id, a.id, a.reqno, a.own_cost, a.keep, a.deadline}, out);
   auctions_[a.id] = std::move(a);
@@ -135,10 +137,18 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
   h.heard_at = now_;
   // Our own coalition's leader regathers (lost member, reqno up): wait for the newcomers.
   if (auto* c = commitment(t); c && c->leader == from && contains(a.members, id())) {
-    c->started = false, c->in_place = false, c->ready_sent = false, c->ready.clear();
+    c->started = false, c->in_place = false, c->ready_sent = false, c->done_sent = false, c->ready.clear();
+    c->done.clear();
     c->members = a.members;
     if (c->exec) c->exec->set_in_place(false), c->exec->set_coalition(a.members);
     return;
+  }
+  // Our leader auctions the task without us: it presumed us failed (we were silent too long) and
+  // regathers, or its coalition ended and its Cancel or Stop did not reach us. Either way this
+  // robot is out of it.
+  if (auto* c = commitment(t); c && c->leader == from) {
+    drop_commitments([&](const Commitment& m) { return &m == c; });
+    dirty_ = true;
   }
   // Same-task conflict: only the better auction goes on.
   for (auto it = auctions_.begin(); it != auctions_.end(); ++it) {
@@ -215,7 +225,7 @@ void Agent::join(int t, Outbox& out) {
     }
   if (open) return;
   if (const auto it = join_asked_.find(t); it != join_asked_.end() && now_ < it->second) return;
-  join_asked_[t] = now_ + setup_.config.heartbeat_period;
+  join_asked_[t] = now_ + std::max(setup_.config.heartbeat_period, round_trip());
   std::vector<std::string> members;
   for (const int r : b.coalition) members.push_back(beliefs_.robot_id(r));
   const auto aw = award_of_.find(t);
@@ -280,7 +290,10 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, const Me
   if (!contains(a.members, id())) {
     // Replaced (the auctioneer took our reply for a decline, or a retransmission crossed it):
     // the commitment that Award gave is void.
-    drop_commitments([&](const Commitment& c) { return c.auctioneer == from && c.auction == a.auction && !c.started; });
+    // Or our leader awarded the task again without us: it presumed us failed.
+    drop_commitments([&](const Commitment& c) {
+      return c.task == t && ((c.auctioneer == from && c.auction == a.auction && !c.started) || c.leader == from);
+    });
     std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == a.auction; });
     // Awarded elsewhere: our own fresh auction for the same task has lost.
     for (auto& [aid, mine] : auctions_)
@@ -319,6 +332,10 @@ void Agent::resolve_awards(Outbox& out) {
       reply(from, a, true, "");
       // A member declined and was replaced: the lowest id, hence the leader, may have changed.
       take_leader(*c, leader_of(from, a.members), out);
+    } else if (commitment(t)) {
+      // Another auctioneer's award for a task this robot already holds (its bid went out before
+      // it committed): one commitment per task, or it would do the task again once achieved.
+      reply(from, a, false, "already committed to " + a.task);
     } else {
       fresh.push_back({from, a});
     }
@@ -364,6 +381,7 @@ void Agent::commit(int t, const std::string& auctioneer, std::uint64_t auction, 
   c.auctioneer = auctioneer;
   c.auction = auction;
   c.leader = leader_of(auctioneer, members);
+  if (c.leader == id()) led_.insert(t);
   c.members = std::move(members);
   c.cost = cost;
   const auto& tk = task(t);
@@ -466,6 +484,7 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox
 void Agent::take_leader(Commitment& c, const std::string& leader, Outbox& out) {
   if (leader == c.leader) return;
   c.leader = leader;
+  if (leader == id()) led_.insert(c.task);
   c.ready.clear();
   if (!c.in_place || c.started) return;
   if (leader == id()) {
@@ -495,10 +514,46 @@ void Agent::maybe_start(Outbox& out) {
   beliefs_.mark_in_execution(c.task, c.members, c.cost, now_ + d);
 }
 
+void Agent::maybe_achieve(Outbox& out) {
+  if (!cur_ || cur_->leader != id() || !cur_->started) return;
+  auto& c = *cur_;
+  for (const auto& m : c.members)
+    if (!c.done.count(m)) return;
+  emit({.type = "task_achieved", .task = task(c.task).id, .robots = c.members}, out);
+  send("", protocol::Achieved{task(c.task).id, c.members}, out);
+  beliefs_.mark_achieved(c.task);
+  if (c.exec) beliefs_.snapshot().curcs = c.exec->complete_share();  // its reqcs is spent (docs/dptss.md, capacity)
+  drop_task(c.task);  // achieved is final: a queued award for it too goes
+}
+
 void Agent::on_ready(const std::string& from, const protocol::Ready& r, Outbox& out) {
   const int t = beliefs_.task_index(r.task);
-  if (!cur_ || cur_->task != t || cur_->leader != id() || !contains(cur_->members, from)) return;
-  cur_->ready.insert(from);
+  if (t < 0 || r.leader != id()) return;
+  if (beliefs_.achieved(t)) {
+    // Its Achieved was lost to this member, which still waits: tell it again.
+    send(from, protocol::Achieved{r.task, {from}}, out);
+    return;
+  }
+  if (!cur_ || cur_->task != t || cur_->leader != id() || !contains(cur_->members, from)) {
+    // A member of a coalition this robot no longer leads (its Cancel or Stop was lost, or the
+    // coalition went on without it): release it, or it would wait here for good.
+    // Only when this robot once led or auctioned the task: otherwise it may just not have
+    // heard the Award that names it leader yet (the auctioneer retransmits it).
+    if (led_.count(t) && (!commitment(t) || !contains(commitment(t)->members, from)))
+      send(from, protocol::Stop{r.task, {from}, "not in the coalition of " + id()}, out);
+    return;
+  }
+  auto& c = *cur_;
+  if (c.started) {
+    if (r.done) {
+      c.done.insert(from);
+      maybe_achieve(out);
+    } else {
+      send(from, protocol::Start{r.task, c.members}, out);  // its Start was lost
+    }
+    return;
+  }
+  c.ready.insert(from);
   maybe_start(out);
 }
 
@@ -522,6 +577,7 @@ void Agent::recruit(const std::string& reason, Outbox& out) {
   if (c.started) emit({.type = "task_stopped", .task = task(c.task).id, .robots = c.members, .reason = reason}, out);
   c.started = false;
   c.ready.clear();
+  c.done.clear();
   if (c.in_place) c.ready.insert(id());
   if (c.exec) c.exec->set_in_place(false);
   open_auction(c.task, c.members, out);

@@ -37,7 +37,12 @@ void Agent::note_commitment() {
 void Agent::heartbeat(Outbox& out) {
   next_heartbeat_ = now_ + setup_.config.heartbeat_period;
   note_commitment();
-  const double keepalive = std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
+  // Over a radio that delays (a real one, which also loses), every heartbeat: a third of the
+  // timeout leaves room for two lost keepalives only, and at 30 % loss that presumes a live
+  // robot failed every few minutes per pair (docs/allocation.md, Timing).
+  const double keepalive = setup_.delivery_delay > 0
+                               ? setup_.config.heartbeat_period
+                               : std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
   if (periodic_status_ || status_due_ || now_ - last_broadcast_ >= keepalive - 1e-9) {
     status_due_ = false;
     protocol::Status s;
@@ -80,6 +85,9 @@ void Agent::heartbeat(Outbox& out) {
   }
   if (cur_ && !cur_->started && cur_->in_place && cur_->leader != id())
     send(cur_->leader, protocol::Ready{task(cur_->task).id, cur_->leader}, out);
+  // A member whose share is done waits for the leader's Achieved: it says so again.
+  if (cur_ && cur_->started && cur_->done_sent && cur_->leader != id())
+    send(cur_->leader, protocol::Ready{task(cur_->task).id, cur_->leader, true}, out);
   // A coalition short of members (a failed re-recruit) tries again.
   if (cur_ && cur_->leader == id() && static_cast<int>(cur_->members.size()) < beliefs_.task(cur_->task).reqno) {
     const auto r = retry_after_.find(cur_->task);
@@ -133,6 +141,7 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
       // The lowest remaining id takes over, so every member picks the same new leader.
       c.leader = *std::min_element(c.members.begin(), c.members.end());
       c.auctioneer = c.leader;
+      if (c.leader == id()) led_.insert(c.task);
       if (c.leader == id() && c.in_place) c.ready.insert(id());  // it counts itself once it leads
     }
     if (c.exec) c.exec->set_coalition(c.members);
@@ -141,6 +150,7 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
     if (was_started) {
       emit({.type = "task_stopped", .task = task(c.task).id, .robots = before, .reason = "member lost: " + robot}, out);
       c.started = false;
+      c.done.clear();
     }
     if (static_cast<int>(c.members.size()) >= beliefs_.task(c.task).reqno) {
       // Enough left (it had an extra member): carry on with who remains.

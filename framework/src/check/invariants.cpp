@@ -92,7 +92,11 @@ class Checker {
       if (!team_.find(r)) fail("format", "unknown robot '" + r + "'");
 
     if (type == "robot_failed") {
-      for (const auto& r : robots) leave_all(r);
+      for (const auto& r : robots) {
+        failed_at_.try_emplace(r, now_);
+        fail_member(r);
+        leave_all(r);
+      }
       return;
     }
     if (type == "mission_end") {
@@ -117,12 +121,17 @@ class Checker {
       return;
     }
     if (task.achieved_line > 0) {
-      fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
+      if (now_ - task.achieved_at > options_.final_grace + 1e-9)
+        fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
       if (type != "task_started") return;
     }
     if (type == "task_started") return start(id, task, robots);
     if (type == "task_achieved") {
-      if (task.achieved_line == 0) task.achieved_line = line;
+      if (task.achieved_line == 0) {
+        task.achieved_line = line;
+        task.achieved_at = now_;
+        credit(id, task, robots);
+      }
       end_all(id, task);
       return;
     }
@@ -151,11 +160,16 @@ class Checker {
     std::vector<std::string> deps;
     int reqno{1};
     int achieved_line{0};
+    double achieved_at{0.0};
     // Coalitions executing it: members still in, the time it started, and whether an overlap was reported.
     struct Coalition {
       std::set<std::string> members;
       double since{0.0};
       int line{0};
+      // Since when a failed member left it unable to fill the task's slots, and who failed.
+      std::optional<double> short_since;
+      std::string lost;
+      bool short_reported{false};
     };
     std::vector<Coalition> coalitions;
     std::optional<double> overlap_since;
@@ -187,7 +201,8 @@ class Checker {
     check_slots(id, task, specs, static_cast<int>(unique.size()));
 
     for (const auto& r : unique) in_[r] = id;
-    task.coalitions.push_back({unique, now_, line_});
+    auto& c = task.coalitions.emplace_back();
+    c.members = unique, c.since = now_, c.line = line_;
     if (task.coalitions.size() >= 2 && !task.overlap_since) {
       task.overlap_since = now_;
       task.overlap_reported = false;
@@ -203,6 +218,45 @@ class Checker {
     std::vector<Slot> slots = task.slots;
     if (slots.size() == 1) slots[0].count = task.reqno;
     if (!slots_matched(slots, specs)) fail("slots", "the coalition of " + id + " cannot fill its slots with its capabilities");
+  }
+
+  // A robot failed: every coalition it was in that can no longer fill its task's slots without
+  // it is short from now on (until it stops, is restaffed or the detection window passes).
+  void fail_member(const std::string& robot) {
+    for (auto& [id, task] : tasks_)
+      for (auto& c : task.coalitions) {
+        if (!c.members.count(robot) || c.short_since) continue;
+        std::vector<const RobotSpec*> left;
+        for (const auto& m : c.members)
+          if (m != robot)
+            if (const auto* s = team_.find(m)) left.push_back(s);
+        if (!fills(task, left)) c.short_since = now_, c.lost = robot;
+      }
+  }
+
+  [[nodiscard]] bool fills(const TaskRecord& task, const std::vector<const RobotSpec*>& specs) const {
+    if (static_cast<int>(specs.size()) < task.reqno) return false;
+    std::vector<Slot> slots = task.slots;
+    if (slots.size() == 1) slots[0].count = task.reqno;
+    return slots_matched(slots, specs);
+  }
+
+  // task_achieved: none of the robots it names failed before (beyond the grace), and no
+  // coalition of the task was achieved while short of its slots.
+  void credit(const std::string& id, const TaskRecord& task, const std::vector<std::string>& robots) {
+    for (const auto& r : robots)
+      if (const auto f = failed_at_.find(r); f != failed_at_.end() && f->second < now_ - options_.credit_grace - 1e-9) {
+        std::ostringstream msg;
+        msg << "task " << id << " achieved crediting " << r << ", which failed at t=" << f->second << " s";
+        fail("credited", msg.str());
+      }
+    for (const auto& c : task.coalitions)
+      if (c.short_since && !c.short_reported && *c.short_since < now_ - options_.credit_grace - 1e-9) {
+        std::ostringstream msg;
+        msg << "task " << id << " achieved by a coalition short of its slots since t=" << *c.short_since << " s ("
+            << c.lost << " failed)";
+        fail("short", msg.str());
+      }
   }
 
   void leave(const std::string& robot, const std::string& id) {
@@ -234,8 +288,19 @@ class Checker {
     if (task.coalitions.size() < 2) task.overlap_since.reset();
   }
 
-  // Reports an overlap once, as soon as it has lasted longer than the window.
+  // Reports an overlap once, as soon as it has lasted longer than the window; the same for a
+  // coalition working short of its slots after a member failed.
   void check_overlaps() {
+    for (auto& [id, task] : tasks_)
+      for (auto& c : task.coalitions) {
+        if (!c.short_since || c.short_reported || now_ - *c.short_since <= options_.detection_window) continue;
+        std::ostringstream msg;
+        msg << "the coalition of " << id << " started at t=" << c.since << " s still works short of its slots "
+            << now_ - *c.short_since << " s after " << c.lost << " failed (window " << options_.detection_window
+            << " s)";
+        fail("short", msg.str());
+        c.short_reported = true;
+      }
     for (auto& [id, task] : tasks_) {
       if (!task.overlap_since || task.overlap_reported) continue;
       if (now_ - *task.overlap_since > options_.duplicate_window) {
@@ -253,6 +318,7 @@ class Checker {
   InvariantOptions options_;
   std::map<std::string, TaskRecord> tasks_;
   std::map<std::string, std::string> in_;  // robot → the task it is in
+  std::map<std::string, double> failed_at_;  // robot → when it failed
   std::vector<Violation> violations_;
   double now_{0.0};
   int line_{0};

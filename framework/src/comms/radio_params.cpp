@@ -38,6 +38,11 @@ RadioParams RadioParams::read(const Params& p) {
   return r;
 }
 
+double RadioParams::worst_delay() const {
+  const double air = bandwidth > 0.0 ? (queue + static_cast<double>(max_payload)) / bandwidth : 0.0;
+  return latency + jitter + air;
+}
+
 double RadioParams::loss_at(double distance) const {
   if (loss_at_range < 0.0 || range <= 0.0) return loss;
   const double f = std::clamp(distance / range, 0.0, 1.0);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <sstream>
 
 namespace demir {
 
@@ -149,8 +150,19 @@ std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader&
   Checker check(loader, missing);
   // Made, not only checked, for its features(); a world builds nothing before setup().
   const auto world = check.make<WorldModel>(config.world.id, config.world.params, config.world.where);
-  // Not created: a transport may bind sockets when created, which validation must not do.
-  check.check_params(Kind::transport, config.transport.id, config.transport.params, config.transport.where);
+  // Created, never opened (a transport touches the network only in open()): its parameters are
+  // checked, and its worst delivery delay bounds the auction window (docs/allocation.md, Timing).
+  if (const auto transport = check.make<Transport>(config.transport.id, config.transport.params, config.transport.where)) {
+    const double delay = transport->max_delivery_delay(), deadline = config.agent.auction_deadline;
+    if (deadline > 0 && deadline < 2 * delay) {
+      const auto& a = config.agent.extra;
+      std::ostringstream msg;
+      msg << "'auction_deadline' " << deadline << " s is shorter than an announce and its bids take over transport '"
+          << config.transport.id << "' (2 x its worst delivery delay " << delay
+          << " s): the auction would close before a bid can come back; leave it out to derive it from the transport";
+      check.errs.add(InputError(a.has("auction_deadline") ? a.location("auction_deadline") : config.transport.where, msg.str()));
+    }
+  }
   (void)check.make<TieBreakRule>(config.tie_break.id, config.tie_break.params, config.tie_break.where);
   check_tasks(config.mission, &config, world.get(), check);
   return check.finish();

@@ -79,7 +79,7 @@ void to_wire(const Body& body, wire::WireMessage& w) {
           m->set_task(b.task), m->set_auction(b.auction), m->set_reason(b.reason);
         } else if constexpr (std::is_same_v<T, Ready>) {
           auto* m = w.mutable_ready();
-          m->set_task(b.task), m->set_leader(b.leader);
+          m->set_task(b.task), m->set_leader(b.leader), m->set_done(b.done);
         } else if constexpr (std::is_same_v<T, Start>) {
           auto* m = w.mutable_start();
           m->set_task(b.task), put(m->mutable_members(), b.members);
@@ -155,7 +155,7 @@ std::optional<Body> from_wire(const wire::WireMessage& w, std::string& error) {
       return Cancel{w.cancel().task(), w.cancel().auction(), w.cancel().reason()};
     case C::kReady:
       if (w.ready().task().empty()) return bad("ready without a task");
-      return Ready{w.ready().task(), w.ready().leader()};
+      return Ready{w.ready().task(), w.ready().leader(), w.ready().done()};
     case C::kStart:
       if (w.start().task().empty()) return bad("start without a task");
       return Start{w.start().task(), strings(w.start().members())};

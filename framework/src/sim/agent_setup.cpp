@@ -26,7 +26,7 @@ void load_tie_break(const RunConfig& config, PluginLoader& loader, AgentPlugins&
 }
 
 agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& plugins, const RobotSpec& robot,
-                                   const Pose2& start, bool spatial) {
+                                   const Pose2& start, bool spatial, double delivery_delay) {
   agent::AgentSetup s;
   s.spec = robot;
   s.spec.start = start;
@@ -39,6 +39,7 @@ agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& 
   s.policy = selection::make_selection_policy(config.selection, config.selection_params);
   s.config = config.agent;
   s.spatial = spatial;
+  s.delivery_delay = delivery_delay;
   return s;
 }
 

@@ -135,7 +135,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   std::vector<std::unique_ptr<AgentEndpoint>> agents;
   for (const auto& r : team.robots) {
     ids.push_back(r.id);
-    auto setup = make_agent_setup(config, plugins, r, world->robot(r.id).pose, spatial);
+    auto setup = make_agent_setup(config, plugins, r, world->robot(r.id).pose, spatial, transport->max_delivery_delay());
     agents.push_back(options.agents ? options.agents(std::move(setup))
                                     : std::make_unique<LocalAgent>(std::move(setup)));
   }
@@ -147,6 +147,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
 
   RunResult result;
   result.tasks_total = mission.size();
+  result.delivery_delay = transport->max_delivery_delay();
   std::vector<double> decision_us;
   std::set<std::string> achieved;
   std::map<std::string, int> reqno;

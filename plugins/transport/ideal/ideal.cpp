@@ -102,6 +102,7 @@ class Ideal final : public demir::Transport {
     stats_.delivered += out.size();
   }
 
+  [[nodiscard]] double max_delivery_delay() const override { return radio_.worst_delay(); }
   [[nodiscard]] std::optional<double> next_delivery() const override {
     return instant_ ? log_.next() : mailbox_.next();
   }

@@ -172,6 +172,7 @@ class ZmqRadio final : public demir::Transport {
 
   // Observing the radio settles it first; the sockets are state the caller cannot see, so doing
   // this in a const function changes nothing observable except making the answer exact.
+  [[nodiscard]] double max_delivery_delay() const override { return radio_.worst_delay(); }
   [[nodiscard]] std::optional<double> next_delivery() const override {
     const_cast<ZmqRadio*>(this)->settle();
     return mailbox_.next();

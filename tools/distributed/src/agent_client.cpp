@@ -133,7 +133,8 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
     reply.set_seq(req.seq());
     if (req.has_start()) {
       agent = std::make_unique<agent::Agent>(
-          sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial()));
+          sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial(),
+                               req.start().delivery_delay()));
       reply.set_busy(false);
     } else if (!agent) {
       reply.set_error("request before Start");

@@ -45,6 +45,9 @@ struct AgentSetup {
   std::unique_ptr<selection::SelectionPolicy> policy;
   AgentConfig config;
   bool spatial{true};  // the world's Features::spatial
+  // s, the transport's Transport::max_delivery_delay(): the negotiation windows derive from it
+  // (docs/allocation.md, Timing).
+  double delivery_delay{0.0};
   // The team's ids by position, shared by the agents of one process: every robot looks up the
   // sender of every message, and one table stays in cache where one per agent did not. Null, or
   // not the team's: the agent builds its own.
@@ -98,8 +101,10 @@ class DEMIR_API Agent {
     bool started{false};     // the coalition was in place: the leader said Start
     bool in_place{false};    // this robot stands where the task begins
     bool ready_sent{false};
+    bool done_sent{false};   // this member's share is done and the leader was told
     double started_at{0.0};
     std::set<std::string> ready;  // leader: members in place
+    std::set<std::string> done;   // leader: members whose share of the started task is done
     std::unique_ptr<Executor> exec;
   };
   struct OwnAuction {
@@ -162,6 +167,7 @@ class DEMIR_API Agent {
   void commit(int task, const std::string& auctioneer, std::uint64_t auction, std::vector<std::string> members,
               double cost, bool as_next);
   void maybe_start(Outbox& out);
+  void maybe_achieve(Outbox& out);  // leader: every member's share is done
   void take_leader(Commitment& c, const std::string& leader, Outbox& out);  // the coalition's leader changed
   void recruit(const std::string& reason, Outbox& out);
   void finish_current(Outbox& out);
@@ -191,6 +197,10 @@ class DEMIR_API Agent {
   [[nodiscard]] std::optional<std::vector<int>> fill(int task, const std::vector<int>& keep, const std::vector<int>& ranked) const;
   [[nodiscard]] bool staffable_now(int task) const;
   [[nodiscard]] double cost_from(int task, const Pose2& from) const;
+  // Timing (docs/allocation.md): how long a message and its answer may take over this radio, and
+  // how long an auction stays open (0: until the round is quiet).
+  [[nodiscard]] double round_trip() const;
+  [[nodiscard]] double auction_window() const;
   [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
   [[nodiscard]] double remaining(const Commitment& c) const;
   [[nodiscard]] Pose2 final_pose(const Commitment& c) const;
@@ -203,6 +213,7 @@ class DEMIR_API Agent {
   BeliefView view_;
   Beliefs beliefs_;
   double now_{0.0};
+  double dt_{0.0};  // the last step's
   RobotState state_;
   std::uint64_t seq_{0};
   double next_heartbeat_{0.0};
@@ -238,6 +249,9 @@ class DEMIR_API Agent {
   // the coalition it announced, even when the auctioneer is not a member (issue 4).
   std::map<int, std::pair<std::string, std::uint64_t>> award_of_;
   std::map<int, double> join_asked_;  // task → earliest time to send it another join request
+  // Tasks this robot auctioned or led a coalition of: a Ready for one it no longer leads is
+  // from a member left behind (its Cancel or Stop was lost), answered with a Stop.
+  std::set<int> led_;
   // Own auctions withdrawn after a same-task conflict: a late bid in one gets a Cancel back
   // (its bidder did not hear the winner's announce). Ids only grow: a bounded window.
   std::set<std::uint64_t> withdrawn_;

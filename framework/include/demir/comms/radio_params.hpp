@@ -26,6 +26,11 @@ struct RadioParams {
   // restricts the accepted keys with Params::allow(). Throws InputError on bad values.
   DEMIR_API static RadioParams read(const Params& params);
 
+  // The longest a delivered copy can take, s: latency, the whole jitter, and with a bandwidth a
+  // full queue ahead of a largest payload (the sender's order holds a copy back only behind
+  // earlier ones, which are bounded by the same).
+  [[nodiscard]] DEMIR_API double worst_delay() const;
+
   // Loss probability of a copy travelling `distance` metres.
   [[nodiscard]] DEMIR_API double loss_at(double distance) const;
 };

@@ -48,6 +48,8 @@ class DEMIR_API Transport : public Plugin {
   static constexpr plugin::Kind kind = plugin::Kind::transport;
   ~Transport() override;
 
+  // Creating a transport must not touch the network (validation creates one to check its
+  // parameters and read max_delivery_delay()); open() does.
   // Opens endpoints for the robots whose agents run in this process. `robots` lists every robot
   // of the team (for broadcast); `local` those attached here.
   virtual void open(const std::vector<std::string>& robots, const std::vector<std::string>& local,
@@ -76,6 +78,12 @@ class DEMIR_API Transport : public Plugin {
     out.clear();
     for (const auto& e : hold) out.push_back(e.get());
   }
+  // The longest a delivered message can take from send() until it is receivable, s simulated:
+  // latency, jitter, time waiting for the air, retransmissions; 0 = at the instant it is sent.
+  // A copy not there by then never comes. The agents derive their negotiation windows (auction,
+  // award, join) from it (docs/allocation.md, Timing), and validate refuses an
+  // agent.auction_deadline shorter than it. Plugin ABI 6.
+  [[nodiscard]] virtual double max_delivery_delay() const { return 0.0; }
   // Simulated time of the next message still in flight, nullopt when nothing is.
   [[nodiscard]] virtual std::optional<double> next_delivery() const = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;

@@ -29,7 +29,8 @@ inline namespace v1 {
 // 3: Envelope::payload is a shared Payload; Mission's id index is an IdIndex.
 // 4: TransportEnvironment::placement(). 5: Transport::receive_view().
 // 6: Info::validate_params; TaskType::world_needs() and WorldFeatures.
-inline constexpr std::uint32_t kAbiVersion = 6;
+// 7: Transport::max_delivery_delay().
+inline constexpr std::uint32_t kAbiVersion = 7;
 
 enum class Kind : std::uint32_t {
   task_type = 1,

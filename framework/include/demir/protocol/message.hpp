@@ -60,6 +60,7 @@ struct Cancel {
 struct Ready {
   std::string task;
   std::string leader;
+  bool done{false};  // the member's share of the started task is done
   bool operator==(const Ready&) const = default;
 };
 struct Start {

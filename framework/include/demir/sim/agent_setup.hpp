@@ -28,8 +28,9 @@ DEMIR_API AgentPlugins load_task_plugins(const RunConfig& config, PluginLoader& 
 DEMIR_API void load_tie_break(const RunConfig& config, PluginLoader& loader, AgentPlugins& plugins);
 
 // The setup of `robot`'s agent, standing at `start` (where the world placed it), in a world
-// whose Features::spatial is `spatial`.
+// whose Features::spatial is `spatial`, talking over a transport whose max_delivery_delay() is
+// `delivery_delay` s.
 DEMIR_API agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& plugins, const RobotSpec& robot,
-                                             const Pose2& start, bool spatial);
+                                             const Pose2& start, bool spatial, double delivery_delay);
 
 }  // namespace demir::sim

@@ -41,6 +41,7 @@ struct RunResult {
   std::size_t tasks_total{0}, tasks_achieved{0};
   TransportStats transport;
   std::uint64_t refused{0};  // received payloads the codec refused
+  double delivery_delay{0.0};  // s, the transport's max_delivery_delay() (the agents' timing)
   std::vector<agent::Event> events;
 };
 

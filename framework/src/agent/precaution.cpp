@@ -191,9 +191,16 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   const int t = ids.task;
   auto& rb = beliefs_.snapshot().robots[static_cast<std::size_t>(ids.sender)];
   if (rb.task != t) rb.task = t, dirty_ = true;
+  const auto member = [&](int r) { return std::binary_search(ids.members.begin(), ids.members.end(), r); };
+  // A member that said it was in place with us now says it is elsewhere, or in a coalition of
+  // our task without us: it left (it presumed us failed, or what ended its part reached it and
+  // not us). Its status was sent after its Ready (one sender's order is kept), so it is not
+  // stale. Without it the coalition is short: regather, as for a lost member.
+  if (cur_ && cur_->leader == id() && cur_->ready.count(from) && contains(cur_->members, from) &&
+      !(t == cur_->task && member(beliefs_.snapshot().self)))
+    lost_member(from, out);
   if (t < 0 || beliefs_.achieved(t) || ids.info < 0) return;
   const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];
-  const auto member = [&](int r) { return std::binary_search(ids.members.begin(), ids.members.end(), r); };
   // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.
   if (s.executing && member(ids.sender)) beliefs_.keep_saved(t, info->saved, from, sent);
   if (info->reqno > beliefs_.task(t).reqno) beliefs_.task(t).reqno = info->reqno, dirty_ = true;

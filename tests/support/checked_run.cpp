@@ -28,6 +28,7 @@ InvariantOptions invariant_options(const RunConfig& config, double delay) {
   try {
     radio = comms::RadioParams::read(config.transport.params);
   } catch (const std::exception&) {
+    // Not the radio's knobs (a transport of its own): judged by its delay alone.
   }
   if (delay > 0 || radio.loss > 0 || radio.loss_at_range > 0 || radio.duplicate > 0) {
     o.duplicate_window = std::max(o.duplicate_window, o.detection_window);
@@ -40,6 +41,7 @@ InvariantOptions invariant_options(const RunConfig& config) {
   try {
     delay = comms::RadioParams::read(config.transport.params).worst_delay();
   } catch (const std::exception&) {
+    // Not the radio's knobs: taken as instant.
   }
   return invariant_options(config, delay);
 }

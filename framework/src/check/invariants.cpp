@@ -121,15 +121,13 @@ class Checker {
       return;
     }
     if (task.achieved_line > 0) {
-      if (now_ - task.achieved_at > options_.final_grace + 1e-9)
-        fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
+      fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
       if (type != "task_started") return;
     }
     if (type == "task_started") return start(id, task, robots);
     if (type == "task_achieved") {
       if (task.achieved_line == 0) {
         task.achieved_line = line;
-        task.achieved_at = now_;
         credit(id, task, robots);
       }
       end_all(id, task);
@@ -160,7 +158,6 @@ class Checker {
     std::vector<std::string> deps;
     int reqno{1};
     int achieved_line{0};
-    double achieved_at{0.0};
     // Coalitions executing it: members still in, the time it started, and whether an overlap was reported.
     struct Coalition {
       std::set<std::string> members;

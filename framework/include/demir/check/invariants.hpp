@@ -7,8 +7,6 @@
 //   duplicate     no task is executed by two coalitions at once for longer than a window
 //   completion    when the run reports `achieved`, every task was achieved (and vice versa)
 //   final         nothing achieved is lost: no start, stop, failure or second achievement after it
-//                 (beyond the final grace: a second coalition of a tolerated duplicate that did
-//                 not hear the Achieved yet)
 //   credited      task_achieved never names a robot that failed before it (beyond the grace)
 //   short         a coalition whose member failed, left unable to fill its slots, stops (or is
 //                 restaffed) within the detection window, and is never achieved in that state
@@ -39,9 +37,6 @@ struct InvariantOptions {
   // s; a robot that fails this little before a task_achieved naming it may still be credited:
   // its share was done and its confirmation in flight (the transport's worst delivery delay).
   double credit_grace{0.0};
-  // s; how long after a task_achieved another coalition of the task may still start or stop it
-  // (over a lossy radio the Achieved may be lost to a duplicate; 0 = never).
-  double final_grace{0.0};
 };
 
 // Checks a log; never throws on bad content (it is reported as `format` violations). Throws

@@ -149,6 +149,9 @@ class GuardedTransport final : public Transport {
                     std::vector<std::shared_ptr<const Envelope>>& hold) override {
     origin_.call("receive_view()", [&] { inner_->receive_view(robot, out, hold); });
   }
+  [[nodiscard]] double max_delivery_delay() const override {
+    return origin_.call("max_delivery_delay()", [&] { return inner_->max_delivery_delay(); });
+  }
   [[nodiscard]] std::optional<double> next_delivery() const override {
     return origin_.call("next_delivery()", [&] { return inner_->next_delivery(); });
   }

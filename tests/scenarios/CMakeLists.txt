@@ -1,7 +1,8 @@
 # The paper's scenarios end to end through the runner (configs/paper_fig*.yaml).
-add_executable(demir_scenario_tests test_paper_scenarios.cpp)
+add_executable(demir_scenario_tests test_paper_scenarios.cpp test_issue14_cases.cpp)
 target_link_libraries(demir_scenario_tests PRIVATE demir_test_support demir::demir GTest::gtest_main)
-target_compile_definitions(demir_scenario_tests PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(demir_scenario_tests PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEMIR_SCENARIO_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 demir_warnings(demir_scenario_tests)
 foreach(p IN ITEMS pickup deliver push inspect time_to_reach time_to_transport box2d ode ideal zmq_radio gpr)
   if(TARGET ${p})

@@ -25,11 +25,13 @@ class Agent::Costs final : public selection::CostOracle {
     if (a_.cur_ && a_.cur_->task == task) return a_.remaining(*a_.cur_);
     if (!affordable(a_.task(task), a_.beliefs_.snapshot().curcs)) return kInf;
     // Weighing a switch: the alternative is to drop the current task and go from here.
-    if (switching) return a_.cost_from(task, a_.state_.pose);
+    if (switching) return a_.barred_now(task) ? kInf : a_.cost_from(task, a_.state_.pose);
     return a_.my_cost(task);
   }
   bool switching{false};
-  [[nodiscard]] double join_cost(int task) const override { return a_.cost_from(task, a_.state_.pose); }
+  [[nodiscard]] double join_cost(int task) const override {
+    return a_.barred_now(task) ? kInf : a_.cost_from(task, a_.state_.pose);
+  }
 
  private:
   const Agent& a_;
@@ -110,6 +112,13 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
 
   check_timeouts(out);
   if (now >= next_heartbeat_) heartbeat(out);
+  if (now >= backoff_wake_) {
+    // A back-off ended: the task may be selected again.
+    dirty_ = true;
+    backoff_wake_ = std::numeric_limits<double>::infinity();
+    for (const auto& [t, b] : backoff_)
+      if (b.until > now) backoff_wake_ = std::min(backoff_wake_, b.until);
+  }
   // A deferred announce whose quiet round never came (a driver without quiet rounds): decide
   // again, this time announcing.
   if (deferred_ >= 0 && deferred_at_ < now) dirty_ = true;
@@ -130,7 +139,7 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
       const std::string reason = p.detail.empty() ? "execution failed" : p.detail;
       emit({.type = "task_failed", .task = task(c.task).id, .robots = c.members, .reason = reason}, out);
       send("", protocol::Failed{task(c.task).id, c.members, reason}, out);
-      retry_after_[c.task] = now + setup_.config.heartbeat_period;
+      back_off(c.task);
       beliefs_.mark_open(c.task);
       beliefs_.forget_saved(c.task, now);  // a failed execution is not resumed
       finish_current(out);
@@ -298,9 +307,33 @@ double Agent::remaining(const Commitment& c) const {
   return cost_from(c.task, state_.pose);
 }
 
+// Growing delay: heartbeat_period after the first failure, doubling with each one, at most 32
+// periods, so a task that fails for this robot every time costs the team ever less of its time,
+// while a transient failure (knocked off course, a robot in the way) is retried soon.
+void Agent::back_off(int t) {
+  auto& b = backoff_[t];
+  ++b.failures;
+  b.until = now_ + setup_.config.heartbeat_period * std::ldexp(1.0, std::min(b.failures - 1, 5));
+  retry_after_[t] = std::max(retry_after_[t], b.until);
+  backoff_wake_ = std::min(backoff_wake_, b.until);
+}
+
+bool Agent::backing_off(int t) const {
+  const auto it = backoff_.find(t);
+  return it != backoff_.end() && now_ < it->second.until;
+}
+
+bool Agent::barred_now(int t) const {
+  if (backing_off(t)) return true;
+  const auto tt = setup_.task_types.find(task(t).type);
+  return tt != setup_.task_types.end() && tt->second && !tt->second->can_begin(task(t), state_);
+}
+
 double Agent::my_cost(int t) const {
-  if (!affordable(task(t), beliefs_.snapshot().curcs)) return kInf;
-  if (!cur_) return cost_from(t, state_.pose);
+  if (!affordable(task(t), beliefs_.snapshot().curcs) || backing_off(t)) return kInf;
+  // A busy robot would begin after its current task, in a state not known yet (what it holds
+  // then): only its back-off counts.
+  if (!cur_) return barred_now(t) ? kInf : cost_from(t, state_.pose);
   return remaining(*cur_) + cost_from(t, final_pose(*cur_));
 }
 

@@ -18,7 +18,8 @@ using detail::ErrorList;
 
 const std::vector<std::string> kTopKeys{"name",           "mission",    "team",  "world", "transport", "tie_break",
                                         "selection",      "selection_params", "cost_functions", "task_types",
-                                        "agent",          "failures",    "distributed", "seed",       "time_step", "time_limit"};
+                                        "agent",          "failures",    "distributed", "seed",       "time_step", "time_limit",
+                                        "max_task_failures", "stall_timeout", "max_event_log_mb"};
 const std::vector<std::string> kRobotKeys{"id", "capabilities", "capacity", "max_speed", "radius", "start"};
 const std::vector<std::string> kGenerateKeys{"count", "prefix", "capabilities", "capacity", "max_speed", "radius"};
 const std::vector<std::string> kSelections{"dptss", "greedy", "random"};
@@ -297,6 +298,14 @@ RunConfig parse_run_config(const Params& root) {
   errs.attempt([&] { c.time_limit = detail::positive(root, "time_limit", c.time_limit, "s"); });
   if (c.time_step > c.time_limit)
     errs.add(InputError(root.location("time_step"), "'time_step' must not exceed 'time_limit'"));
+  errs.attempt([&] {
+    const long n = root.integer("max_task_failures", c.max_task_failures);
+    if (n < 1 || n > 1000000)
+      root.fail("max_task_failures", "'max_task_failures': expected 1 to 1000000 failures, found " + std::to_string(n));
+    c.max_task_failures = static_cast<int>(n);
+  });
+  errs.attempt([&] { c.stall_timeout = detail::positive(root, "stall_timeout", c.stall_timeout, "s"); });
+  errs.attempt([&] { c.max_event_log_mb = detail::positive(root, "max_event_log_mb", c.max_event_log_mb, "MB"); });
   // Cross-checks need both halves; a broken mission has already said what is wrong with it.
   if (mission_ok) check_type_keys(root, c, errs);
   if (mission_ok && !c.team.robots.empty()) {

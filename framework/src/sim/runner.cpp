@@ -9,6 +9,7 @@
 #include <demir/staffing/staffing.hpp>
 
 #include "decode_cache.hpp"
+#include "livelock_watch.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -165,8 +166,21 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     traj_out << "t,robot,x,y,heading\n";
   }
   bool restaff = true;  // staffability changes only when a robot fails or a reqno grows
+  LivelockWatch livelock(config.max_task_failures, config.stall_timeout);
+  // The event log's bound (max_event_log_mb): past it nothing more is kept, written or held in
+  // memory, and the run stops at the end of the tick; mission_end is always written.
+  const double log_limit = config.max_event_log_mb * 1e6;
+  double log_bytes = 0;
+  std::uint64_t events_dropped = 0;
   auto log = [&](const agent::Event& e) {
     if (e.type == "task_achieved" && !achieved.insert(e.task).second) return;  // final: once
+    livelock.on_event(e);
+    const std::string line = to_json_line(e);
+    if (e.type != "mission_end" && (events_dropped > 0 || log_bytes + static_cast<double>(line.size()) + 1 > log_limit)) {
+      ++events_dropped;
+      return;
+    }
+    log_bytes += static_cast<double>(line.size()) + 1;
     if (e.type == "task_achieved") {
       for (const auto& r : e.robots)
         if (const int i = agent_index.find(r); i >= 0) ++stats[static_cast<std::size_t>(i)].tasks;
@@ -174,7 +188,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     }
     if (e.type == "reqno_changed" && e.reqno) reqno[e.task] = std::max(reqno[e.task], *e.reqno), restaff = true;
     if (e.type == "robot_failed") restaff = true;
-    if (events_out.is_open()) events_out << to_json_line(e) << '\n';
+    if (events_out.is_open()) events_out << line << '\n';
     result.events.push_back(e);
   };
   auto flush = [&](const std::string& from, agent::Outbox& out) {
@@ -288,6 +302,13 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
             break;
           }
       }
+      if (stop.empty() && !result.achieved)
+        if (auto why = livelock.stop(now)) stop = std::move(*why);
+      if (stop.empty() && events_dropped > 0) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", config.max_event_log_mb);
+        stop = std::string("event log limit: events.jsonl reached max_event_log_mb = ") + limit + " MB";
+      }
       if (stop.empty() && !result.achieved && now + dt > config.time_limit + 1e-9) stop = "time limit";
       if (tty && (!stop.empty() || std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(250))) {
         last_progress = std::chrono::steady_clock::now();
@@ -323,6 +344,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   }
   if (!result.achieved) result.completion_time = result.end_time;
   result.tasks_achieved = achieved.size();
+  result.events_dropped = events_dropped;
 
   if (!options.out_dir.empty()) {
     Json s;
@@ -344,6 +366,7 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
     s["messages_delivered"] = result.transport.delivered;
     s["messages_dropped"] = result.transport.dropped;
     s["messages_refused"] = result.refused;
+    s["events_dropped"] = events_dropped;
     s["seed"] = config.seed;
     Json robots = Json::object();
     for (std::size_t i = 0; i < ids.size(); ++i) {

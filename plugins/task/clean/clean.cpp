@@ -67,7 +67,7 @@ class CleanExecution final : public demir::TaskExecution {
         in_place_ = true;
       } else {
         ctx.command(cmd);
-        if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
+        if (stuck_.update(st.pose.position, true, ctx.dt()))
           return p.failure("stuck on the way to the region");
         p.detail = "going to the region";
         return p;
@@ -90,7 +90,7 @@ class CleanExecution final : public demir::TaskExecution {
       p.detail = "region covered";
       return p;
     }
-    if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt())) return p.failure("stuck while cleaning");
+    if (stuck_.update(st.pose.position, true, ctx.dt())) return p.failure("stuck while cleaning");
     p.detail = "cleaning";
     return p;
   }

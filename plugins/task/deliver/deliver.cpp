@@ -217,6 +217,10 @@ class Deliver final : public demir::TaskType {
     const auto from = start_location(task, w), to = final_location(task, w);
     return from && to ? demir::distance(*from, *to) / s_.speed : 0.0;
   }
+  // The gripper must be free, or already hold this task's item (a robot left holding it).
+  [[nodiscard]] bool can_begin(const demir::Task& task, const demir::RobotState& robot) const override {
+    return robot.held.empty() || robot.held == task.relinfo.string("object", "");
+  }
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task, demir::ExecutionContext& ctx) const override {
     return std::make_unique<DeliverExecution>(task, ctx, s_);
   }

@@ -45,7 +45,7 @@ class InspectExecution final : public demir::TaskExecution {
       const auto cmd = go_->step(st);
       if (!go_->done()) {
         ctx.command(cmd);
-        if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
+        if (stuck_.update(st.pose.position, true, ctx.dt()))
           return p.failure("stuck on the way to the inspection spot");
         p.detail = "going to the inspection spot";
         return p;

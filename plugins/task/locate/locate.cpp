@@ -55,7 +55,7 @@ class LocateExecution final : public demir::TaskExecution {
     else go_->retarget(pose->position);
     const auto cmd = go_->step(st);
     ctx.command(cmd);
-    if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt())) {
+    if (stuck_.update(st.pose.position, true, ctx.dt())) {
       p.status = Progress::Status::failed;
       p.detail = "stuck while looking for '" + object_ + "'";
       return p;

@@ -143,6 +143,10 @@ class Pickup final : public demir::TaskType {
   [[nodiscard]] double estimated_duration(const demir::Task&, const demir::WorldView& w) const override {
     return w.spatial() ? s_.grip_time : 0.0;
   }
+  // The gripper must be free, or already hold this task's item (a robot left holding it).
+  [[nodiscard]] bool can_begin(const demir::Task& task, const demir::RobotState& robot) const override {
+    return robot.held.empty() || robot.held == task.relinfo.string("object", "");
+  }
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task, demir::ExecutionContext& ctx) const override {
     return std::make_unique<PickupExecution>(task, ctx, s_);
   }

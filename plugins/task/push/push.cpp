@@ -50,30 +50,21 @@ class PushExecution final : public demir::TaskExecution {
       : object_(task.relinfo.string("object", "")),
         target_(demir::planning::read_target(task.relinfo, "target", ctx.scenario())),
         tolerance_(task.relinfo.number("tolerance", s.tolerance, "m")),
-        reqno_(task.reqno()),
         s_(s),
         stuck_(s.stuck_time),
         tracker_(object_) {
     const auto* decl = ctx.scenario().object(object_);
     const auto pose = ctx.object_pose(object_);
-    demir::control::PushOptions o;
-    o.robot_radius = ctx.spec().radius;
-    o.drive.max_speed = ctx.spec().max_speed;
-    o.tolerance = tolerance_;
+    options_.robot_radius = ctx.spec().radius;
+    options_.drive.max_speed = ctx.spec().max_speed;
+    options_.tolerance = tolerance_;
     if (decl && pose) {
       const demir::Vec2 to = target_.point - pose->position;
       const demir::Vec2 dir = to.norm() > 1e-9 ? demir::Vec2(to.normalized()) : demir::Vec2(1.0, 0.0);
-      o.object_half = half_extent(*decl, pose->heading, dir);
+      options_.object_half = half_extent(*decl, pose->heading, dir);
     }
-    // Members side by side, centred on the push line, in the coalition's (sorted) order.
-    const auto& c = ctx.coalition();
-    const auto me = std::find(c.begin(), c.end(), ctx.self());
-    const int n = std::max<int>(1, static_cast<int>(c.size()));
-    const int k = me == c.end() ? 0 : static_cast<int>(me - c.begin());
-    o.lane = (k - (n - 1) / 2.0) * (2.0 * ctx.spec().radius + s.lane_gap);
-    lane_ = o.lane;
-    contact_ = o.robot_radius + o.object_half;
-    push_.emplace(target_.point, o);
+    contact_ = options_.robot_radius + options_.object_half;
+    take_lane(ctx);
   }
 
   Progress step(demir::ExecutionContext& ctx) override {
@@ -97,6 +88,9 @@ class PushExecution final : public demir::TaskExecution {
       return p;
     }
     p.fraction = *start_ > 0.0 ? std::clamp(1.0 - left / *start_, 0.0, 0.99) : 0.0;
+    // The coalition grew or shrank (reqno rose, a member was lost): the lanes are recut, or a
+    // kept member would push on its old lane across a newcomer's.
+    if (ctx.coalition() != coalition_) take_lane(ctx), in_place_ = false;
     push_->observe(*box);
     const auto& st = ctx.state();
     // A restored in_place was the saver's, who may be another robot standing elsewhere: the
@@ -108,7 +102,7 @@ class PushExecution final : public demir::TaskExecution {
         in_place_ = true;  // behind the box, facing the target
       } else {
         ctx.command(cmd);
-        if (stuck_.update(st.pose.position, cmd.linear != 0.0 || cmd.angular != 0.0, ctx.dt()))
+        if (stuck_.update(st.pose.position, true, ctx.dt()))
           return p.failure("stuck while getting behind '" + object_ + "'");
         p.detail = "getting behind '" + object_ + "'";
         return p;
@@ -133,7 +127,9 @@ class PushExecution final : public demir::TaskExecution {
     if (!anchor_ || demir::distance(box->position, *anchor_) > s_.stall_distance) reset_stall(*box);
     else pushed_still_ += ctx.dt();
     if (pushed_still_ >= s_.stall_time) {
-      p.reqno_needed = reqno_ + 1;
+      // One more than the coalition now has: a member that joined for a raised reqno asks for
+      // the same as the members kept from before, not for one more than its own start saw.
+      p.reqno_needed = ctx.task().reqno() + 1;
       p.detail = "'" + object_ + "' does not move: needs more robots";
       return p;
     }
@@ -163,10 +159,25 @@ class PushExecution final : public demir::TaskExecution {
   std::string object_;
   demir::planning::Target target_;
   double tolerance_;
-  int reqno_;
   Settings s_;
   demir::planning::StuckMonitor stuck_;
   demir::planning::ObjectTracker tracker_;
+  // Members side by side, centred on the push line, in the coalition's (sorted) order.
+  void take_lane(const demir::ExecutionContext& ctx) {
+    coalition_ = ctx.coalition();
+    const auto me = std::find(coalition_.begin(), coalition_.end(), ctx.self());
+    const int n = std::max<int>(1, static_cast<int>(coalition_.size()));
+    const int k = me == coalition_.end() ? 0 : static_cast<int>(me - coalition_.begin());
+    options_.lane = (k - (n - 1) / 2.0) * (2.0 * ctx.spec().radius + s_.lane_gap);
+    lane_ = options_.lane;
+    push_.emplace(target_.point, options_);
+    // The stall watch judges this coalition: what a smaller one did not move says nothing of it.
+    anchor_.reset();
+    pushed_still_ = 0.0;
+  }
+
+  demir::control::PushOptions options_;
+  std::vector<std::string> coalition_;  // the lanes were cut for it
   double lane_{0.0};
   double contact_{0.0};
   std::optional<demir::control::PushObject> push_;

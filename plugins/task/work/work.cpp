@@ -2,6 +2,7 @@
 // time (a PSPLIB job, a cleaning or inspection task). Joint work time is counted only while
 // the agent says the whole coalition is in place (ExecutionContext::coalition_in_place()).
 #include <demir/execution/saved_state.hpp>
+#include <demir/planning/stuck_monitor.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <algorithm>
@@ -25,8 +26,8 @@ WorkSpec read(const demir::Task& task) {
 
 class WorkExecution final : public demir::TaskExecution {
  public:
-  WorkExecution(WorkSpec spec, double tolerance, double heading_tolerance)
-      : spec_(std::move(spec)), tolerance_(tolerance), heading_tolerance_(heading_tolerance) {}
+  WorkExecution(WorkSpec spec, double tolerance, double heading_tolerance, double stuck_time)
+      : spec_(std::move(spec)), tolerance_(tolerance), heading_tolerance_(heading_tolerance), stuck_(stuck_time) {}
 
   demir::Progress step(demir::ExecutionContext& ctx) override {
     demir::Progress p;
@@ -35,6 +36,9 @@ class WorkExecution final : public demir::TaskExecution {
       in_place_ = (*spec_.location - ctx.state().pose.position).norm() <= tolerance_;
     if (!in_place_) in_place_ = !spec_.location || !ctx.spatial() || drive(ctx);
     if (!in_place_) {
+      // A location it cannot reach (a wall or an obstacle closer to it than the robot's radius,
+      // another robot standing there): failed, so the task is re-auctioned, not waited on for ever.
+      if (stuck_.update(ctx.state().pose.position, true, ctx.dt())) return p.failure("stuck on the way to the work location");
       p.detail = "going to the work location";
       return p;
     }
@@ -100,6 +104,7 @@ class WorkExecution final : public demir::TaskExecution {
   double heading_tolerance_;
   bool in_place_{false};
   bool check_place_{false};  // restored: in_place_ is the saver's
+  demir::planning::StuckMonitor stuck_;
   double worked_{0.0};
 };
 
@@ -107,10 +112,12 @@ class Work final : public demir::TaskType {
  public:
   static void validate_params(const demir::Params& params) { (void)Work(params); }
   explicit Work(const demir::Params& params) {
-    params.allow({"tolerance", "heading_tolerance"});
+    params.allow({"tolerance", "heading_tolerance", "stuck_time"});
     tolerance_ = params.number("tolerance", 0.02, "m");
     heading_tolerance_ = params.number("heading_tolerance", 0.05, "rad");
+    stuck_time_ = params.number("stuck_time", 10.0, "s");
     if (tolerance_ <= 0.0) params.fail("tolerance", "must be > 0 m");
+    if (!(stuck_time_ > 0.0)) params.fail("stuck_time", "must be > 0 s");
     if (heading_tolerance_ <= 0.0 || heading_tolerance_ >= M_PI / 2)
       params.fail("heading_tolerance", "must be in (0, pi/2) rad");
   }
@@ -148,12 +155,13 @@ class Work final : public demir::TaskType {
 
   [[nodiscard]] std::unique_ptr<demir::TaskExecution> start(const demir::Task& task,
                                                             demir::ExecutionContext&) const override {
-    return std::make_unique<WorkExecution>(read(task), tolerance_, heading_tolerance_);
+    return std::make_unique<WorkExecution>(read(task), tolerance_, heading_tolerance_, stuck_time_);
   }
 
  private:
   double tolerance_{0.02};
   double heading_tolerance_{0.05};
+  double stuck_time_{10.0};
 };
 
 }  // namespace
@@ -164,6 +172,7 @@ DEMIR_REGISTER_TASK_TYPE(Work, "work", "1.0.0",
   work:
     tolerance: 0.02          # m; a robot is at the location when this close (default 0.02)
     heading_tolerance: 0.05  # rad; drives forward only when aimed this well (default 0.05)
+    stuck_time: 10           # s; on the way but within 1 cm of one spot this long: failed (default 10)
 # a task of this type:
 #   - id: j2
 #     type: work

@@ -26,6 +26,7 @@
 #include <demir/protocol/message.hpp>
 #include <demir/selection/selection_policy.hpp>
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -224,6 +225,18 @@ class DEMIR_API Agent {
   std::map<std::pair<std::string, std::uint64_t>, HeardAuction> heard_;
   std::vector<std::pair<std::string, protocol::Award>> pending_awards_;
   std::map<int, double> retry_after_;  // task → earliest time to auction it again
+  // Backing off (docs/allocation.md, Livelock): a task whose execution failed here is neither
+  // selected, bid for nor joined by this robot until `until`; each failure doubles the wait.
+  struct Backoff {
+    int failures{0};
+    double until{0.0};
+  };
+  std::map<int, Backoff> backoff_;  // by task index
+  double backoff_wake_{std::numeric_limits<double>::infinity()};  // the earliest `until` still ahead
+  void back_off(int task);
+  [[nodiscard]] bool backing_off(int task) const;
+  // Backing off, or its type says this robot cannot take it up as it stands (TaskType::can_begin).
+  [[nodiscard]] bool barred_now(int task) const;
   // Delta statuses (docs/allocation.md, Heartbeat): what the last Status said, whether a new
   // one is due, and when this robot last broadcast anything (any broadcast proves it alive).
   struct StatusKey {

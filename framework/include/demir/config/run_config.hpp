@@ -58,6 +58,10 @@ struct RunConfig {
   std::uint64_t seed{1};
   double time_step{0.05};   // s, simulation step
   double time_limit{3600};  // s, simulated
+  // Livelock and output bounds (docs/config.md, docs/allocation.md "Livelock").
+  int max_task_failures{8};       // task_failed events of one task after which it is unachievable
+  double stall_timeout{300};      // s, simulated, without progress after which the run has stalled
+  double max_event_log_mb{512};   // MB (10^6 bytes) of events.jsonl after which the run stops
 };
 
 // Parses and validates a run config (and the mission it includes) from a file. Throws

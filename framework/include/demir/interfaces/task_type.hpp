@@ -101,6 +101,11 @@ class DEMIR_API TaskType : public Plugin {
   [[nodiscard]] virtual std::optional<Vec2> final_location(const Task&, const WorldView&) const { return std::nullopt; }
   // Estimated time to execute once the coalition is in place, s (Alg. 1's completion times).
   [[nodiscard]] virtual double estimated_duration(const Task&, const WorldView&) const { return 0.0; }
+  // Whether a robot in this state can take the task up now: false when something it holds or
+  // is blocks it (pickup and deliver cannot begin while the gripper holds another object). A
+  // robot that cannot is not offered the task: the agent's cost for it is infinite, so it
+  // neither selects nor bids for it (docs/allocation.md, "Livelock"). Default true.
+  [[nodiscard]] virtual bool can_begin(const Task&, const RobotState&) const { return true; }
   // Begins one robot's share of the task.
   [[nodiscard]] virtual std::unique_ptr<TaskExecution> start(const Task& task, ExecutionContext& ctx) const = 0;
 };

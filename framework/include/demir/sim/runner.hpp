@@ -35,13 +35,15 @@ struct RunOptions {
 
 struct RunResult {
   bool achieved{false};
-  std::string reason;  // achieved | unachievable: ... | time limit
+  // achieved | unachievable: ... | stalled: ... | event log limit: ... | time limit (docs/events.md)
+  std::string reason;
   double end_time{0.0};
   double completion_time{0.0};  // s, last achievement (or end_time when not achieved)
   std::size_t tasks_total{0}, tasks_achieved{0};
   TransportStats transport;
   std::uint64_t refused{0};  // received payloads the codec refused
   double delivery_delay{0.0};  // s, the transport's max_delivery_delay() (the agents' timing)
+  std::uint64_t events_dropped{0};  // events past the log's bound (max_event_log_mb), neither written nor kept
   std::vector<agent::Event> events;
 };
 

@@ -6,6 +6,8 @@
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/runner.hpp>
 
+#include "support/checked_run.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,12 +64,13 @@ std::size_t count(const std::vector<Event>& events, const std::string& type, con
   }));
 }
 
+// Every run is checked by the invariant checker (support/checked_run.hpp).
 demir::sim::RunResult run(const demir::RunConfig& config, std::vector<demir::sim::Failure> failures = {}) {
   demir::PluginLoader loader;
   demir::sim::RunOptions options;
   options.deterministic_summary = true;
   options.failures = std::move(failures);
-  return demir::sim::run(config, options, loader);
+  return demir::test::run_and_check(config, options, loader, demir::test::test_out_dir("run"));
 }
 
 // Fig. 1, seed 1, wheels at 10 rad/s: a robot left holding an item after "stuck while carrying"

@@ -89,6 +89,9 @@ class GuardedTaskType final : public TaskType {
   [[nodiscard]] std::optional<Vec2> final_location(const Task& task, const WorldView& world) const override {
     return origin_.call("final_location()", [&] { return inner_->final_location(task, world); });
   }
+  [[nodiscard]] bool can_begin(const Task& task, const RobotState& state) const override {
+    return origin_.call("can_begin()", [&] { return inner_->can_begin(task, state); });
+  }
   [[nodiscard]] double estimated_duration(const Task& task, const WorldView& world) const override {
     return origin_.call("estimated_duration()", [&] { return inner_->estimated_duration(task, world); });
   }

@@ -32,5 +32,14 @@ expect 2 "unknown plugin kind 'physics'" -- "$demir" plugins --kind physics
 expect 2 "unknown command 'no-such-command'" -- "$demir" no-such-command
 expect 2 "unknown command 'plugin'; did you mean 'plugins'\?" -- "$demir" plugin
 
+# Command-line numbers are refused, never wrapped, saturated or ignored (issue 15).
+warmup=$src/configs/warmup.yaml
+expect 2 "^--seed '-3': expected an integer from 0 to 18446744073709551615$" -- "$demir" run "$warmup" -q --out "$tmp/o" --seed -3
+expect 2 "^--seed '99999999999999999999': expected an integer from 0 to 18446744073709551615$" \
+  -- "$demir" run "$warmup" -q --out "$tmp/o" --seed 99999999999999999999
+expect 2 "^--seed '1e3': expected an integer" -- "$demir" world "$warmup" -q --out "$tmp/o" --seed 1e3
+expect 2 "^--seed '-1': expected an integer" -- "$demir" launch "$warmup" -q --out "$tmp/o" --seed -1
+expect 2 "^--fail 'r2@1801': TIME is past the config's time limit \(1800 s\)$" -- "$demir" run "$warmup" -q --out "$tmp/o" --fail r2@1801
+
 echo "$passed passed, $failures failed"
 [[ $failures == 0 ]]

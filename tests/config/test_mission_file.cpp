@@ -195,7 +195,7 @@ TEST(MissionFile, CycleIsPrinted) {
 
 TEST(MissionFile, NegativeOrNonFiniteQuantities) {
   auto errors = mission_errors("objects:\n  - {id: o, mass: -1}\ntasks: [{id: a, type: work}]\n");
-  EXPECT_TRUE(has_error(errors, 2, 19, "'mass': expected a non-negative number (kg), found -1"));
+  EXPECT_TRUE(has_error(errors, 2, 19, "'mass': expected a positive number (kg), found -1"));
   errors = mission_errors("objects:\n  - {id: o, mass: 0}\ntasks: [{id: a, type: work}]\n");
   EXPECT_TRUE(has_error(errors, 2, 19, "'mass': expected a positive number (kg)"));
   errors = mission_errors("tasks:\n  - {id: a, type: work, reqcs: .nan}\n");

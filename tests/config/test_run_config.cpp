@@ -61,7 +61,8 @@ TEST(RunConfig, ReadsEveryFieldAndResolvesTheMissionPath) {
   EXPECT_DOUBLE_EQ(c.agent.heartbeat_period, 0.5);
   EXPECT_DOUBLE_EQ(c.agent.failure_timeout, 3);
   EXPECT_DOUBLE_EQ(c.agent.switch_margin, 0.1);
-  EXPECT_EQ(c.agent.extra.integer("gossip", 0), 2) << "agent keys for the agents' code stay readable";
+  EXPECT_TRUE(c.agent.periodic_statuses);
+  EXPECT_TRUE(c.agent.defer_announce);
   EXPECT_EQ(c.seed, 42u);
   EXPECT_DOUBLE_EQ(c.time_step, 0.1);
   EXPECT_DOUBLE_EQ(c.time_limit, 600);
@@ -78,6 +79,8 @@ TEST(RunConfig, DefaultsWhenOmitted) {
   EXPECT_DOUBLE_EQ(c.time_step, 0.05);
   EXPECT_DOUBLE_EQ(c.time_limit, 3600);
   EXPECT_DOUBLE_EQ(c.agent.failure_timeout, 5.0);
+  EXPECT_FALSE(c.agent.periodic_statuses) << "delta statuses by default";
+  EXPECT_FALSE(c.agent.defer_announce);
 }
 
 TEST(RunConfig, GeneratedTeam) {
@@ -117,6 +120,16 @@ TEST(RunConfig, UnknownKeys) {
   EXPECT_TRUE(has_error(errors, 4, 24, "unknown key 'param'; did you mean 'params'?"));
   errors = config_errors(kMission + "team: [{id: r1}]\nagent: {heartbeat_perod: 1}\n");
   EXPECT_TRUE(has_error(errors, 4, 9, "unknown key 'heartbeat_perod'; did you mean 'heartbeat_period'?"));
+  // Every key an agent reads is read by the loader, so a key nobody reads is refused too.
+  errors = config_errors(kMission + "team: [{id: r1}]\nagent: {gossip: 2}\n");
+  EXPECT_TRUE(has_error(errors, 4, 9, "unknown key 'gossip'; expected one of:"));
+}
+
+TEST(RunConfig, AgentTrafficRulesAreCheckedByTheLoader) {
+  auto errors = config_errors(kMission + "team: [{id: r1}]\nagent: {statuses: bogus}\n");
+  EXPECT_TRUE(has_error(errors, 4, 19, "'statuses': expected 'delta' or 'periodic', found 'bogus'"));
+  errors = config_errors(kMission + "team: [{id: r1}]\nagent: {defer_announce: often}\n");
+  EXPECT_TRUE(has_error(errors, 4, 25, "'defer_announce': expected true or false, found 'often'"));
 }
 
 TEST(RunConfig, WrongTypes) {
@@ -161,7 +174,7 @@ TEST(RunConfig, DuplicateRobotIds) {
 
 TEST(RunConfig, NegativeOrNonFiniteQuantities) {
   auto errors = config_errors(kMission + "team: [{id: r1, radius: -0.1}]\n");
-  EXPECT_TRUE(has_error(errors, 3, 25, "'radius': expected a non-negative number (m), found -0.1"));
+  EXPECT_TRUE(has_error(errors, 3, 25, "'radius': expected a positive number (m), found -0.1"));
   errors = config_errors(kMission + "team: [{id: r1, capacity: .inf}]\n");
   EXPECT_TRUE(has_error(errors, 3, 27, "'capacity': expected a finite number"));
   errors = config_errors(kMission + "team: [{id: r1}]\ntime_step: 0\n");

@@ -3,6 +3,8 @@
 
 #include <demir/config/run_config.hpp>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -98,13 +100,15 @@ TEST(SafeYaml, RefusesDuplicateKeys) {
 
 // Found by fuzzing: an id that is not UTF-8 loaded fine, then protobuf refused every message
 // that named it. Refused at load, with the place.
+// Refused at the first byte that is not UTF-8, before the parser could quote it in a message.
 TEST(SafeYaml, RefusesTextThatIsNotUtf8) {
   for (const std::string bad : {"\xff", "r\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
     const auto errors = errors_of([&] { (void)load_yaml_string("seed: 1\nname: " + bad + "\n", "u.yaml"); });
-    EXPECT_TRUE(has_error(errors, 2, 7, "not valid UTF-8")) << "bytes of length " << bad.size();
+    const int column = bad[0] == 'r' ? 8 : 7;
+    EXPECT_TRUE(has_error(errors, 2, column, "not valid UTF-8")) << "bytes of length " << bad.size();
   }
   const auto key = errors_of([] { (void)load_yaml_string("seed: 1\nna\xffme: x\n", "u.yaml"); });
-  EXPECT_TRUE(has_error(key, 2, 1, "not valid UTF-8"));
+  EXPECT_TRUE(has_error(key, 2, 3, "not valid UTF-8"));
 }
 
 TEST(SafeYaml, AcceptsUtf8Text) {
@@ -145,6 +149,31 @@ TEST(SafeYaml, RefusesMissingFileAndDirectory) {
   errors = errors_of([&] { (void)load_yaml_file(dir); });
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].message().find("is a directory"), std::string::npos);
+}
+
+// Neither is opened for reading: a FIFO without a writer would block the reader for ever.
+TEST(SafeYaml, RefusesFifosAndDevicesWithoutBlocking) {
+  const auto fifo = std::filesystem::path(testing::TempDir()) / "demir_safe_yaml_fifo.yaml";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto errors = errors_of([&] { (void)load_yaml_file(fifo.string()); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].what(), fifo.string() + ": cannot read: not a regular file (a FIFO)");
+  std::filesystem::remove(fifo);
+  errors = errors_of([] { (void)load_yaml_file("/dev/zero"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_STREQ(errors[0].what(), "/dev/zero: cannot read: not a regular file (a character device)");
+}
+
+// Without aliases, the node limit is the document's own size, and the message says so.
+TEST(SafeYaml, NodeLimitWithoutAliasesNamesTheLimit) {
+  std::string text = "list: [0";
+  for (int i = 0; i < 1'000'000; ++i) text += ",0";
+  text += "]\n";
+  const auto errors = errors_of([&] { (void)load_yaml_string(text, "big.yaml"); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message().find("document too large (more than 1000000 nodes"), std::string::npos) << errors[0].what();
+  EXPECT_EQ(errors[0].message().find("alias"), std::string::npos) << errors[0].what();
 }
 
 TEST(SafeYaml, ReadsAFile) {

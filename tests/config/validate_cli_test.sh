@@ -28,7 +28,7 @@ expect 0 "^configs/warmup.yaml: ok \(6 tasks, 4 robots, plugins: world=kinematic
 expect 0 "^missions/warmup.yaml: ok \(6 tasks, 0 robots, plugins: task_type=work\)$" -- "$demir" validate missions/warmup.yaml
 expect 2 "cycle.yaml:4:5: dependency cycle: b -> a -> b" -- "$demir" validate "$data/cycle.yaml"
 expect 2 "cycle.yaml: 1 error$" -- "$demir" validate "$data/cycle.yaml"
-expect 2 "bad_config.yaml:4:50: 'max_speed': expected a non-negative number \(m/s\), found -1" -- "$demir" validate "$data/bad_config.yaml"
+expect 2 "bad_config.yaml:4:50: 'max_speed': expected a positive number \(m/s\), found -1" -- "$demir" validate "$data/bad_config.yaml"
 expect 2 "bad_config.yaml:5:5: duplicate robot id 'r1'" -- "$demir" validate "$data/bad_config.yaml"
 expect 2 "bad_config.yaml:6:12: unknown selection 'dptts'; did you mean 'dptss'\?" -- "$demir" validate "$data/bad_config.yaml"
 expect 2 "small_mission.yaml:5:53: task 'carry' needs 2 robots with \[gripper\], but only 1 robot of the team has them \(r1\)" -- "$demir" validate "$data/bad_config.yaml"

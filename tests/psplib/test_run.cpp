@@ -86,9 +86,8 @@ TEST(PsplibRunConfig, DirectConfigEqualsItsYaml) {
       EXPECT_EQ(direct.tie_break.id, read.tie_break.id);
       EXPECT_EQ(direct.agent.heartbeat_period, read.agent.heartbeat_period);
       EXPECT_EQ(direct.agent.failure_timeout, read.agent.failure_timeout);
-      for (const char* key : {"statuses"})
-        EXPECT_EQ(direct.agent.extra.string(key, "?"), read.agent.extra.string(key, "!")) << key;
-      EXPECT_EQ(direct.agent.extra.boolean("defer_announce", false), read.agent.extra.boolean("defer_announce", true));
+      EXPECT_EQ(direct.agent.periodic_statuses, read.agent.periodic_statuses);
+      EXPECT_EQ(direct.agent.defer_announce, read.agent.defer_announce);
       ASSERT_EQ(direct.team.robots.size(), read.team.robots.size());
       for (std::size_t r = 0; r < direct.team.robots.size(); ++r) {
         EXPECT_EQ(direct.team.robots[r].id, read.team.robots[r].id);

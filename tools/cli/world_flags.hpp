@@ -11,7 +11,7 @@ namespace demir::cli {
 struct WorldFlags {
   std::string config;
   std::string out{"out"};
-  long long seed{-1};
+  std::string seed;  // empty: the config's (seed_flag() reads it)
   bool quiet{false};
   bool deterministic{false};
   bool overwrite{false};  // replace demir's files in a folder demir did not mark (output_folder.hpp)

@@ -45,12 +45,8 @@ Agent::Agent(AgentSetup setup)
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).
-  const auto& extra = setup_.config.extra;
-  const auto statuses = extra.string("statuses", "delta");
-  if (statuses != "delta" && statuses != "periodic")
-    extra.fail("statuses", "expected 'delta' or 'periodic', found '" + statuses + "'");
-  periodic_status_ = statuses == "periodic";
-  defer_announce_ = extra.boolean("defer_announce", false);
+  periodic_status_ = setup_.config.periodic_statuses;
+  defer_announce_ = setup_.config.defer_announce;
   for (const auto& t : setup_.mission->tasks()) {
     const auto tt = setup_.task_types.find(t.type);
     if (tt == setup_.task_types.end() || !tt->second) {

@@ -14,7 +14,8 @@ const char* kind_of(const Params& p) { return p.kind(); }
 
 
 double positive(const Params& p, const std::string& key, double fallback, const char* unit) {
-  const double x = p.number(key, fallback, unit);
+  // Read allowing any sign, so that -1 and 0 get the same message.
+  const double x = p.number(key, fallback, unit, true);
   if (!(x > 0))
     p.fail(key, "'" + key + "': expected a positive number" + unit_text(unit) + ", found " + p.child(key).dump());
   return x;
@@ -42,7 +43,8 @@ std::string id_of(const Params& p, const char* what) {
   if (id.empty()) p.fail("id", std::string(what) + " id must not be empty");
   for (const unsigned char c : id)
     if (std::isspace(c) || std::iscntrl(c) || c == ',' || c == '"')
-      p.fail("id", std::string(what) + " id '" + id + "' must not contain spaces, commas, quotes or control characters");
+      p.fail("id", std::string(what) + " id '" + (id.size() > 64 ? id.substr(0, 60) + "..." : id) +
+                       "' must not contain spaces, commas, quotes or control characters");
   return id;
 }
 

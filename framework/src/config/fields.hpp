@@ -8,7 +8,7 @@
 
 namespace demir::detail {
 
-// > 0 and finite; `fallback` when absent.
+// > 0 and finite; `fallback` when absent. 0 and negatives alike get "expected a positive number".
 double positive(const Params& p, const std::string& key, double fallback, const char* unit);
 // [x, y] with both components > 0; `fallback` when absent.
 Vec2 positive_vec2(const Params& p, const std::string& key, const Vec2& fallback);

@@ -214,7 +214,13 @@ InputKind detect_input_kind(const YAML::Node& root) {
   if (!root.IsMap()) return InputKind::mission;
   if (root["team"].IsDefined()) return InputKind::run_config;
   const YAML::Node m = root["mission"];
-  return (m.IsDefined() && m.IsScalar()) ? InputKind::run_config : InputKind::mission;
+  if (m.IsDefined() && m.IsScalar()) return InputKind::run_config;
+  // An inline mission (a run config, even one that lacks its team) has what a mission file has
+  // at its top level; a mission file's own `mission:` is its {name, description} head.
+  if (m.IsDefined() && m.IsMap())
+    for (const char* key : {"tasks", "arena", "objects", "zones"})
+      if (m[key].IsDefined()) return InputKind::run_config;
+  return InputKind::mission;
 }
 
 }  // namespace demir

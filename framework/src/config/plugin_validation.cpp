@@ -155,12 +155,12 @@ std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader&
   if (const auto transport = check.make<Transport>(config.transport.id, config.transport.params, config.transport.where)) {
     const double delay = transport->max_delivery_delay(), deadline = config.agent.auction_deadline;
     if (deadline > 0 && deadline < 2 * delay) {
-      const auto& a = config.agent.extra;
       std::ostringstream msg;
       msg << "'auction_deadline' " << deadline << " s is shorter than an announce and its bids take over transport '"
           << config.transport.id << "' (2 x its worst delivery delay " << delay
           << " s): the auction would close before a bid can come back; leave it out to derive it from the transport";
-      check.errs.add(InputError(a.has("auction_deadline") ? a.location("auction_deadline") : config.transport.where, msg.str()));
+      const auto& at = config.agent.auction_deadline_where;
+      check.errs.add(InputError(at.line > 0 ? at : config.transport.where, msg.str()));
     }
   }
   (void)check.make<TieBreakRule>(config.tie_break.id, config.tie_break.params, config.tie_break.where);

@@ -23,7 +23,8 @@ const std::vector<std::string> kTopKeys{"name",           "mission",    "team", 
 const std::vector<std::string> kRobotKeys{"id", "capabilities", "capacity", "max_speed", "radius", "start"};
 const std::vector<std::string> kGenerateKeys{"count", "prefix", "capabilities", "capacity", "max_speed", "radius"};
 const std::vector<std::string> kSelections{"dptss", "greedy", "random"};
-const std::vector<std::string> kAgentKeys{"auction_deadline", "heartbeat_period", "failure_timeout", "switch_margin"};
+const std::vector<std::string> kAgentKeys{"auction_deadline", "heartbeat_period", "failure_timeout", "switch_margin",
+                                          "statuses", "defer_announce"};
 
 // A robot's numbers other than its id and start, shared by explicit robots and generators.
 void read_body(const Params& r, RobotSpec& spec, ErrorList& errs) {
@@ -134,9 +135,24 @@ Mission read_mission(const Params& root) {
   const fs::path base = fs::path(root.file()).parent_path();
   const fs::path full = fs::path(rel).is_absolute() ? fs::path(rel) : (base / rel).lexically_normal();
   std::error_code ec;
-  if (!fs::is_regular_file(full, ec))
+  if (!fs::exists(full, ec))
     m.fail("mission file '" + rel + "' not found (looked for " + full.string() + ", relative to the config's folder)");
-  return load_mission(full.string());
+  YAML::Node node;
+  try {
+    node = load_yaml_file(full.string());
+  } catch (const InputError& e) {
+    // A file that cannot be read at all (a directory, a FIFO...) is the `mission:` line's fault.
+    if (e.where().line > 0) throw;
+    m.fail("mission file '" + rel + "': " + e.message());
+  }
+  // Read as a mission, a run config would give an "unknown key" for each of its keys.
+  if (detect_input_kind(node) == InputKind::run_config) {
+    if (fs::equivalent(full, fs::path(root.file()), ec))
+      m.fail("'mission' names this run config itself; expected a mission file (with 'tasks') or an inline mission");
+    m.fail("mission file '" + rel + "' is a run config (it has 'team' or 'mission'), not a mission; expected "
+           "a mission file (with 'tasks') or an inline mission");
+  }
+  return parse_mission(Params(node, full.string()));
 }
 
 void read_agent(const Params& root, AgentConfig& agent, ErrorList& errs) {
@@ -146,19 +162,26 @@ void read_agent(const Params& root, AgentConfig& agent, ErrorList& errs) {
     errs.add(InputError(a.location(), std::string("'agent': expected a mapping, found ") + detail::kind_of(a)));
     return;
   }
-  // Other keys are for the agents' own code (AgentConfig::extra); only likely typos are refused.
-  errs.add(detail::near_miss_keys(a, kAgentKeys));
-  agent.extra = a;
+  // Every key an agent reads is read here, so validate refuses what an agent would.
+  errs.add(a.unknown_keys(kAgentKeys));
   errs.attempt([&] { agent.auction_deadline = a.number("auction_deadline", agent.auction_deadline, "s"); });
+  if (a.has("auction_deadline")) agent.auction_deadline_where = a.location("auction_deadline");
   errs.attempt([&] { agent.heartbeat_period = detail::positive(a, "heartbeat_period", agent.heartbeat_period, "s"); });
   errs.attempt([&] { agent.failure_timeout = detail::positive(a, "failure_timeout", agent.failure_timeout, "s"); });
   errs.attempt([&] { agent.switch_margin = a.number("switch_margin", agent.switch_margin); });
+  errs.attempt([&] {
+    const std::string statuses = a.string("statuses", agent.periodic_statuses ? "periodic" : "delta");
+    if (statuses != "delta" && statuses != "periodic")
+      a.fail("statuses", "'statuses': expected 'delta' or 'periodic', found '" + statuses + "'");
+    agent.periodic_statuses = statuses == "periodic";
+  });
+  errs.attempt([&] { agent.defer_announce = a.boolean("defer_announce", agent.defer_announce); });
   if (agent.failure_timeout <= agent.heartbeat_period)
     errs.add(InputError(a.has("failure_timeout") ? a.location("failure_timeout") : a.location(),
                         "'failure_timeout' must exceed 'heartbeat_period', or every robot would be presumed failed"));
 }
 
-// failures: [{robot: r2, at: 30}]: known robots only, times finite and >= 0 (s).
+// failures: [{robot: r2, at: 30}]: known robots only, times finite, >= 0 and within time_limit (s).
 void read_failures(const Params& root, RunConfig& c, ErrorList& errs) {
   const Params f = root.child("failures");
   if (f.empty()) return;
@@ -187,7 +210,15 @@ void read_failures(const Params& root, RunConfig& c, ErrorList& errs) {
         e.fail("robot", msg);
       }
     });
-    const bool at_ok = errs.attempt([&] { spec.at = e.required_number("at", "s"); });
+    const bool at_ok = errs.attempt([&] {
+      spec.at = e.required_number("at", "s");
+      // A failure after the end would silently never happen.
+      if (spec.at > c.time_limit) {
+        std::ostringstream ss;
+        ss << "'at': " << spec.at << " s is past the time limit (" << c.time_limit << " s)";
+        e.fail("at", ss.str());
+      }
+    });
     if (robot_ok && at_ok) c.failures.push_back(std::move(spec));
   }
 }
@@ -239,6 +270,11 @@ void check_type_keys(const Params& root, const RunConfig& c, ErrorList& errs) {
 }  // namespace
 
 RunConfig parse_run_config(const Params& root) {
+  // Read as a run config, a mission would give an "unknown key" for each of its keys.
+  if (root.has("tasks") && detect_input_kind(root.node()) == InputKind::mission)
+    throw InputError(SourceLocation{root.file(), 0, 0},
+                     "this is a mission file, not a run config; expected a run config that names it under "
+                     "'mission:' and has a 'team:' (docs/config.md)");
   ErrorList errs;
   RunConfig c;
   c.source_file = root.file();
@@ -287,7 +323,6 @@ RunConfig parse_run_config(const Params& root) {
     }
   });
   read_agent(root, c.agent, errs);
-  read_failures(root, c, errs);
   errs.attempt([&] {
     c.distributed = root.child("distributed");
     if (!c.distributed.empty() && !c.distributed.is_map())
@@ -296,6 +331,7 @@ RunConfig parse_run_config(const Params& root) {
   errs.attempt([&] { c.seed = read_seed(root); });
   errs.attempt([&] { c.time_step = detail::positive(root, "time_step", c.time_step, "s"); });
   errs.attempt([&] { c.time_limit = detail::positive(root, "time_limit", c.time_limit, "s"); });
+  read_failures(root, c, errs);  // after time_limit, which bounds the failure times
   if (c.time_step > c.time_limit)
     errs.add(InputError(root.location("time_step"), "'time_step' must not exceed 'time_limit'"));
   errs.attempt([&] {

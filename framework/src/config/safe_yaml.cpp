@@ -5,16 +5,14 @@
 // expanded, and refuse it before a node is built. The same pass refuses duplicate keys (yaml-cpp
 // keeps both and silently reads the first), keys that are not plain names, and recursive aliases.
 #include <demir/config/run_config.hpp>
+#include <demir/core/input_file.hpp>
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include <fstream>
 #include <limits>
 #include <sstream>
-#include <system_error>
 #include <unordered_map>
-#include <filesystem>
 
 namespace demir {
 
@@ -25,7 +23,8 @@ constexpr std::uint64_t kMaxExpandedNodes = 1'000'000;
 // A mission or config is kilobytes; refuse anything that cannot be one before reading it whole.
 constexpr std::uintmax_t kMaxFileBytes = 64ull << 20;
 
-bool valid_utf8(const std::string& s) {
+// The offset of the first byte that is not part of valid UTF-8, or npos.
+std::size_t invalid_utf8(const std::string& s) {
   std::size_t i = 0;
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   while (i < s.size()) {
@@ -36,17 +35,30 @@ bool valid_utf8(const std::string& s) {
     if ((c & 0xE0) == 0xC0) { n = 1; cp = c & 0x1F; }
     else if ((c & 0xF0) == 0xE0) { n = 2; cp = c & 0x0F; }
     else if ((c & 0xF8) == 0xF0) { n = 3; cp = c & 0x07; }
-    else return false;
+    else return i;
     for (std::size_t k = 1; k <= n; ++k) {
-      if (i + k >= s.size() || (byte(i + k) & 0xC0) != 0x80) return false;
+      if (i + k >= s.size() || (byte(i + k) & 0xC0) != 0x80) return i;
       cp = (cp << 6) | (byte(i + k) & 0x3F);
     }
     // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8 either.
     static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
-    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
     i += n + 1;
   }
-  return true;
+  return std::string::npos;
+}
+bool valid_utf8(const std::string& s) { return invalid_utf8(s) == std::string::npos; }
+
+// Binary junk is refused before the parser sees it, so no message quotes a stray byte.
+void require_utf8(const std::string& text, const std::string& name) {
+  const std::size_t bad = invalid_utf8(text);
+  if (bad == std::string::npos) return;
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < bad; ++i)
+    if (text[i] == '\n') ++line, line_start = i + 1;
+  throw InputError(SourceLocation{name, line, static_cast<int>(bad - line_start) + 1},
+                   "text is not valid UTF-8; expected UTF-8 text");
 }
 
 SourceLocation at(const std::string& file, const YAML::Mark& m) {
@@ -69,6 +81,7 @@ class ExpansionGuard final : public YAML::EventHandler {
     leaf(mark, anchor, &value);
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    aliases_ = true;
     child(mark, nullptr);
     const auto it = sizes_.find(anchor);
     // yaml-cpp has resolved the name; an anchor with no size yet is one still open around us.
@@ -114,9 +127,12 @@ class ExpansionGuard final : public YAML::EventHandler {
   void add(std::uint64_t n, const YAML::Mark& mark) {
     total_ = (n > std::numeric_limits<std::uint64_t>::max() - total_) ? std::numeric_limits<std::uint64_t>::max()
                                                                         : total_ + n;
-    if (total_ > kMaxExpandedNodes)
-      throw InputError(at(file_, mark), "alias expansion too large (more than " + std::to_string(kMaxExpandedNodes) +
-                                            " nodes once aliases are expanded); refusing a 'billion laughs' document");
+    if (total_ <= kMaxExpandedNodes) return;
+    const std::string limit = std::to_string(kMaxExpandedNodes);
+    if (!aliases_)
+      throw InputError(at(file_, mark), "document too large (more than " + limit + " nodes; expected a smaller document)");
+    throw InputError(at(file_, mark), "alias expansion too large (more than " + limit +
+                                          " nodes once aliases are expanded); refusing a 'billion laughs' document");
   }
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
     // Ids and names travel in protobuf strings, which must be UTF-8: refuse here, with a
@@ -141,6 +157,7 @@ class ExpansionGuard final : public YAML::EventHandler {
 
   std::string file_;
   int documents_{0};
+  bool aliases_{false};  // the limit is blamed on aliases only when there are some
   std::uint64_t total_{0};
   std::vector<Frame> stack_;
   std::unordered_map<YAML::anchor_t, std::uint64_t> sizes_;
@@ -157,6 +174,7 @@ const char* type_name(const YAML::Node& n) {
 }  // namespace
 
 YAML::Node load_yaml_string(const std::string& text, const std::string& name) {
+  require_utf8(text, name);
   YAML::Node root;
   try {
     {
@@ -179,21 +197,6 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& name) {
   return root;
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw InputError(SourceLocation{path, 0, 0}, "cannot read: no such file");
-  if (fs::is_directory(status)) throw InputError(SourceLocation{path, 0, 0}, "cannot read: is a directory");
-  const auto bytes = fs::file_size(path, ec);
-  if (!ec && bytes > kMaxFileBytes)
-    throw InputError(SourceLocation{path, 0, 0}, "file too large (" + std::to_string(bytes) + " bytes, limit " +
-                                                     std::to_string(kMaxFileBytes) + ")");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot read: permission denied or unreadable");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_yaml_string(ss.str(), path);
-}
+YAML::Node load_yaml_file(const std::string& path) { return load_yaml_string(read_input_file(path, kMaxFileBytes), path); }
 
 }  // namespace demir

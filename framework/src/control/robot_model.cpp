@@ -13,7 +13,7 @@ std::vector<std::string> RobotModel::keys() {
 RobotModel RobotModel::from_params(const Params& p) {
   RobotModel m;
   auto positive = [&](const char* key, double fallback, const char* unit) {
-    const double v = p.number(key, fallback, unit);
+    const double v = p.number(key, fallback, unit, true);  // any sign: -1 gets the same message as 0
     if (v <= 0.0) p.fail(key, std::string("'") + key + "' must be > 0" + (*unit ? std::string(" ") + unit : ""));
     return v;
   };

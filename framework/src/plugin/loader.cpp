@@ -186,24 +186,29 @@ const std::vector<PluginRejection>& PluginLoader::rejected() {
 
 namespace {
 
-std::string explain_missing(const std::string& what, const std::string& id, const std::vector<std::string>& ids,
+// One line, so it reads like every other refusal: FILE:LINE:COLUMN: no ... plugin with id ...
+std::string explain_missing(const std::string& what, const std::string& id, std::vector<std::string> ids,
                             const std::vector<fs::path>& path, const std::vector<PluginRejection>& rejected,
                             const std::string& other_kind_hint) {
   const bool any = what == "any";
   std::string msg = (any ? std::string("no plugin") : "no " + what + " plugin") + " with id '" + id + "'";
   const std::string near = nearest(id, ids);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
-  if (!other_kind_hint.empty()) msg += "\n  note: " + other_kind_hint;
-  msg += any ? std::string("\n  available plugins:") : "\n  available " + what + " plugins:";
+  if (!other_kind_hint.empty()) msg += "; " + other_kind_hint;
+  // Nearest first: the one meant is at the front even when there are many.
+  std::stable_sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
+    return edit_distance(id, a) < edit_distance(id, b);
+  });
+  msg += any ? std::string("; available plugins:") : "; available " + what + " plugins:";
   if (ids.empty()) msg += " (none)";
   for (const auto& i : ids) msg += " " + i;
-  msg += "\n  searched:";
-  for (const auto& p : path) {
+  msg += "; searched:";
+  for (std::size_t i = 0; i < path.size(); ++i) {
     std::error_code ec;
-    msg += "\n    " + p.string() + (fs::is_directory(p, ec) ? "" : " (absent)");
+    msg += (i ? ", " : " ") + path[i].string() + (fs::is_directory(path[i], ec) ? "" : " (absent)");
   }
-  for (const auto& r : rejected) msg += "\n  refused " + r.file.string() + ": " + r.reason;
-  msg += "\n  (set DEMIR_PLUGIN_PATH to add folders)";
+  for (const auto& r : rejected) msg += "; refused " + r.file.string() + ": " + r.reason;
+  msg += " (set DEMIR_PLUGIN_PATH to add folders)";
   return msg;
 }
 

@@ -103,11 +103,8 @@ Converted convert(const Instance& inst) {
 }
 
 RunConfig run_config(const Instance& inst, const ConversionOptions& options) {
-  // The traffic rules as the agents read them from `agent:` (AgentConfig::extra).
-  YAML::Node agent;
-  if (options.traffic == "legacy") agent["statuses"] = "periodic", agent["defer_announce"] = false;
-  else if (options.traffic == "lean") agent["statuses"] = "delta", agent["defer_announce"] = true;
-  else throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
+  if (options.traffic != "legacy" && options.traffic != "lean")
+    throw InputError("traffic: expected 'lean' or 'legacy', found '" + options.traffic + "'");
   Converted c = convert(inst);
   RunConfig config;
   config.source_file = inst.file;
@@ -118,7 +115,9 @@ RunConfig run_config(const Instance& inst, const ConversionOptions& options) {
   config.transport.id = "ideal";
   config.tie_break.id = "gpr";
   config.selection = options.selection;
-  config.agent.extra = Params(agent, inst.file);
+  // The traffic rules (docs/psplib.md): lean = delta statuses and deferred announces.
+  config.agent.periodic_statuses = options.traffic == "legacy";
+  config.agent.defer_announce = options.traffic == "lean";
   config.seed = options.seed;
   config.time_step = options.time_step;
   config.time_limit = options.time_limit > 0 ? options.time_limit : 10.0 * std::max(inst.horizon, 1);
@@ -137,7 +136,6 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
     robots += inst.capacities[r];
     caps << (r ? " " : "") << inst.capacities[r];
   }
-  const Params& agent = c.agent.extra;
   std::ostringstream y;
   y << "# demir run config converted from PSPLIB " << inst.name << " (see docs/psplib.md).\n"
     << "# " << c.mission.size() << " jobs; capacities " << caps.str() << " -> " << robots
@@ -150,8 +148,8 @@ std::string run_config_yaml(const Instance& inst, const ConversionOptions& optio
     << "world: {id: " << c.world.id << "}\n"
     << "transport: {id: " << c.transport.id << "}\n"
     << "tie_break: {id: " << c.tie_break.id << "}\n"
-    << "agent: {statuses: " << agent.string("statuses", "") << ", defer_announce: "
-    << (agent.boolean("defer_announce", false) ? "true" : "false") << "}\n";
+    << "agent: {statuses: " << (c.agent.periodic_statuses ? "periodic" : "delta") << ", defer_announce: "
+    << (c.agent.defer_announce ? "true" : "false") << "}\n";
   y << "team:\n";
   for (const auto& r : c.team.robots) y << "  - {id: " << r.id << ", capabilities: [" << r.capabilities[0] << "]}\n";
   y << "mission:\n"

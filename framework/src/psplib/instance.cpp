@@ -3,9 +3,11 @@
 // spacing may vary, but counts, numbering and ranges are checked strictly.
 #include <demir/psplib/instance.hpp>
 
+#include <demir/core/input_file.hpp>
+
 #include <charconv>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -254,8 +256,8 @@ class Reader {
 Instance parse_psplib(std::istream& in, const std::string& file) { return Reader(in, file).read(); }
 
 Instance parse_psplib_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open PSPLIB file");
+  // The largest PSPLIB instances (j120) are about 20 kB; a MiB is plenty and bounds the work.
+  std::istringstream in(read_input_file(path, 1u << 20));
   return parse_psplib(in, path);
 }
 

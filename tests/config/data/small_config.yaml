@@ -13,7 +13,8 @@ cost_functions:
   work: {id: travel-time, params: {duration_weight: 1.0}}
 task_types:
   work: {tolerance: 0.05}
-agent: {auction_deadline: 0.5, heartbeat_period: 0.5, failure_timeout: 3, switch_margin: 0.1, gossip: 2}
+agent: {auction_deadline: 0.5, heartbeat_period: 0.5, failure_timeout: 3, switch_margin: 0.1,
+        statuses: periodic, defer_announce: true}
 seed: 42
 time_step: 0.1
 time_limit: 600

@@ -6,6 +6,7 @@
 // that dies does not end the run; one that refuses its input, or this process being
 // interrupted, stops every child.
 #include "command.hpp"
+#include "seed_flag.hpp"
 #include "world_flags.hpp"
 
 #include <demir/config/run_config.hpp>
@@ -126,6 +127,7 @@ std::function<int()> setup(CLI::App& app) {
 
   return [=]() -> int {
     const auto cfg = demir::load_run_config(f->config);  // bad input: exit 2 before any process starts
+    (void)demir::cli::seed_flag(f->seed);
     const std::string exe = self_exe();
     const std::filesystem::path dir(f->out);
     demir::sim::claim_output_folder(dir, f->overwrite);  // the world then finds it marked as demir's
@@ -135,7 +137,7 @@ std::function<int()> setup(CLI::App& app) {
                                         "--wait-agents", std::to_string(f->wait), "--agent-timeout",
                                         std::to_string(f->timeout), "--realtime-factor", std::to_string(f->realtime),
                                         "--trajectory-period", std::to_string(f->traj)};
-    if (f->seed >= 0) world_args.insert(world_args.end(), {"--seed", std::to_string(f->seed)});
+    if (!f->seed.empty()) world_args.insert(world_args.end(), {"--seed", f->seed});
     if (f->deterministic) world_args.push_back("--deterministic-summary");
     if (f->quiet) world_args.push_back("--quiet");
 

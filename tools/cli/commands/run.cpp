@@ -2,16 +2,24 @@
 // Failures: the config's `failures:` list plus every --fail.
 // Exit status: 0 achieved, 3 not achieved (unachievable or time limit), 2 bad input.
 #include "command.hpp"
+#include "seed_flag.hpp"
 
 #include <demir/config/run_config.hpp>
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/runner.hpp>
 
 #include <iostream>
+#include <sstream>
 
 namespace {
 
-demir::sim::Failure parse_failure(const std::string& text) {
+std::string number_text(double x) {
+  std::ostringstream ss;
+  ss << x;
+  return ss.str();
+}
+
+demir::sim::Failure parse_failure(const std::string& text, double time_limit) {
   const auto at = text.rfind('@');
   if (at == std::string::npos || at == 0 || at + 1 == text.size())
     throw demir::InputError("--fail '" + text + "': expected ROBOT@TIME, e.g. r2@30");
@@ -23,6 +31,9 @@ demir::sim::Failure parse_failure(const std::string& text) {
   } catch (const std::exception&) {
     throw demir::InputError("--fail '" + text + "': TIME must be a number of seconds >= 0");
   }
+  // A failure after the end would silently never happen.
+  if (f.at > time_limit)
+    throw demir::InputError("--fail '" + text + "': TIME is past the config's time limit (" + number_text(time_limit) + " s)");
   return f;
 }
 
@@ -30,7 +41,7 @@ std::function<int()> setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a mission in simulation and write events.jsonl, summary.json, trajectories.csv");
   auto config = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("out");
-  auto seed = std::make_shared<long long>(-1);
+  auto seed = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   auto deterministic = std::make_shared<bool>(false);
   auto overwrite = std::make_shared<bool>(false);
@@ -47,7 +58,7 @@ std::function<int()> setup(CLI::App& app) {
 
   return [=]() -> int {
     auto cfg = demir::load_run_config(*config);
-    if (*seed >= 0) cfg.seed = static_cast<std::uint64_t>(*seed);
+    if (const auto s = demir::cli::seed_flag(*seed)) cfg.seed = *s;
     demir::sim::RunOptions opt;
     opt.out_dir = *out;
     opt.overwrite = *overwrite;
@@ -58,7 +69,7 @@ std::function<int()> setup(CLI::App& app) {
     // The config's `failures:` first, then each --fail: flags add to the list (a robot named
     // twice fails at the earlier time), so a scripted experiment can extend a shipped config.
     for (const auto& f : cfg.failures) opt.failures.push_back({f.robot, f.at});
-    for (const auto& f : *fails) opt.failures.push_back(parse_failure(f));
+    for (const auto& f : *fails) opt.failures.push_back(parse_failure(f, cfg.time_limit));
     demir::PluginLoader loader;
     (void)demir::validate_plugins(cfg, loader);  // every plugin refusal at once, with FILE:LINE:COL
     const auto r = demir::sim::run(cfg, opt, loader);

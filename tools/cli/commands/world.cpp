@@ -4,6 +4,7 @@
 // transport and the clock, and drives one `demir agent` process per robot in lockstep. Prints
 // "endpoint <EP>" on stdout once bound. Exit status as `demir run`: 0 achieved, 3 not, 2 bad input.
 #include "command.hpp"
+#include "seed_flag.hpp"
 #include "world_flags.hpp"
 
 #include <demir/config/run_config.hpp>
@@ -27,7 +28,7 @@ std::function<int()> setup(CLI::App& app) {
 
   return [=]() -> int {
     auto cfg = demir::load_run_config(f->config);
-    if (f->seed >= 0) cfg.seed = static_cast<std::uint64_t>(f->seed);
+    if (const auto seed = demir::cli::seed_flag(f->seed)) cfg.seed = *seed;
     if (!(f->wait > 0)) throw demir::InputError("--wait-agents must be > 0 seconds");
     if (!(f->timeout > 0)) throw demir::InputError("--agent-timeout must be > 0 seconds");
     if (!(f->realtime >= 0)) throw demir::InputError("--realtime-factor must be >= 0");

@@ -1,0 +1,3 @@
+# only comments: an empty document
+# expect-at: none
+# expect: empty document; expected a mapping

@@ -1,0 +1,8 @@
+# a list for the seed
+# expect-at: 8:7
+# expect: 'seed': expected a non-negative integer, found a list
+team: [{id: r1}]
+mission:
+  tasks:
+    - {id: t1, type: work, relinfo: {duration: 1}}
+seed: [1]

@@ -1,0 +1,8 @@
+# a negative seed (an unsigned parse would wrap it)
+# expect-at: 8:7
+# expect: 'seed': expected a non-negative integer, found '-1'
+team: [{id: r1}]
+mission:
+  tasks:
+    - {id: t1, type: work, relinfo: {duration: 1}}
+seed: -1

@@ -1,0 +1,6 @@
+# an arena of negative size
+# expect-at: 4:15
+# expect: 'size': expected two positive extents [x, y] in metres, found [-5, 5]
+arena: {size: [-5, 5]}
+tasks:
+  - {id: t1, type: work, relinfo: {duration: 1}}

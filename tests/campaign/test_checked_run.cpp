@@ -39,6 +39,17 @@ TEST(CheckedRun, AnAchievedRunIsClean) {
   EXPECT_TRUE(fs::exists(scratch("achieved") / "events.jsonl"));
 }
 
+// Box2D's default wheels reach 0.075 m/s and refuse faster robots: the campaign's box2d runs
+// are written with wheels fast enough for the 0.3 m/s drawn, so they run rather than fail.
+TEST(CheckedRun, ABox2dRunGetsWheelsAsFastAsItsRobots) {
+  auto s = small_spec();
+  s.world = "box2d";
+  demir::PluginLoader loader;
+  const auto o = demir::campaign::checked_run(s, scratch("box2d"), loader);
+  for (const auto& v : o.violations) EXPECT_NE(v.rfind("error:", 0), 0u) << v;
+  EXPECT_TRUE(o.achieved) << o.reason;
+}
+
 TEST(CheckedRun, AFailureThatLeavesATaskUnstaffableIsCleanWhenTheRunSaysSo) {
   auto s = small_spec();
   s.failures = {{"r1", 1.0}};  // before `look` (3 s of work) is done

@@ -76,9 +76,12 @@ demir::sim::RunResult run(const demir::RunConfig& config, std::vector<demir::sim
 // Fig. 1, seed 1, wheels at 10 rad/s: a robot left holding an item after "stuck while carrying"
 // won deliveries of other items and failed each at once ("holding another object"), for ever
 // (19 M events in 5 minutes). A robot holding an item is now offered only that item's delivery.
+// The measured config kept max_speed 0.15, which those wheels capped at 0.075 m/s without a
+// word; box2d now refuses that, so the robots say the 0.075 m/s they drive at.
 TEST(Issue14, Fig1SlowWheelsEndsAndNoRobotTakesADeliveryWhileHoldingAnotherItem) {
   if (!built("box2d")) GTEST_SKIP() << "world 'box2d' is not built";
-  const auto config = variant("fig1_slow_wheels", "paper_fig1", "max_wheel_speed: 20 ", "max_wheel_speed: 10 ");
+  auto config = variant("fig1_slow_wheels", "paper_fig1", "max_wheel_speed: 20 ", "max_wheel_speed: 10 ");
+  for (auto& robot : config.team.robots) robot.max_speed = 0.075;
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = run(config);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30));

@@ -56,6 +56,28 @@ TEST(RobotModel, BadParamsAreInputErrorsWithTheirLocation) {
   EXPECT_THROW((void)RobotModel::from_params(yaml("ir_range: abc\n")), demir::InputError);
 }
 
+TEST(RobotModel, AMaxSpeedTheWheelsCannotReachIsRefusedAtTheRobot) {
+  RobotModel m;
+  demir::RobotSpec r;
+  r.id = "r2";
+  r.where = {"team.yaml", 4, 5};
+  EXPECT_NEAR(m.top_speed(), 0.075, 1e-12);
+  EXPECT_NO_THROW(m.check_speed(r));  // the default 0.075 m/s is exactly 10 rad/s × 7.5 mm
+  r.max_speed = 0.0751;
+  try {
+    m.check_speed(r);
+    FAIL() << "0.0751 m/s accepted with wheels that reach 0.075 m/s";
+  } catch (const demir::InputError& e) {
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 5);
+    EXPECT_NE(e.message().find("robot 'r2': max_speed 0.0751 m/s is above what this world's wheels allow, 0.075 m/s"),
+              std::string::npos)
+        << e.message();
+  }
+  m.max_wheel_speed = 20.0;  // faster wheels reach it
+  EXPECT_NO_THROW(m.check_speed(r));
+}
+
 TEST(RobotModel, PushersNeededMatchesTheHeavyBoxCalibration) {
   const RobotModel m;
   // The contract's heavy box: one robot fails, two succeed (checked on the engines).

@@ -148,8 +148,12 @@ void check_tasks(const Mission& mission, const RunConfig* config, const WorldMod
 
 std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader& loader, MissingPlugin missing) {
   Checker check(loader, missing);
-  // Made, not only checked, for its features(); a world builds nothing before setup().
+  // Made, not only checked, for its features(); and set up as the run will, because setup() is
+  // where a world refuses what it cannot build (a robot outside the arena, a max_speed its
+  // wheels cannot reach, no room to place a robot). A plugin failing there is not bad input: it
+  // propagates as the run's would.
   const auto world = check.make<WorldModel>(config.world.id, config.world.params, config.world.where);
+  if (world) check.errs.attempt([&] { world->setup(config.mission.scenario, config.team, config.seed); });
   // Created, never opened (a transport touches the network only in open()): its parameters are
   // checked, and its worst delivery delay bounds the auction window (docs/allocation.md, Timing).
   if (const auto transport = check.make<Transport>(config.transport.id, config.transport.params, config.transport.where)) {

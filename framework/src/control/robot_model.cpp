@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace demir::control {
 
@@ -59,6 +60,20 @@ std::pair<double, double> RobotModel::achievable(const RobotCommand& cmd, double
     w *= s;
   }
   return {v, w};
+}
+
+void RobotModel::check_speed(const RobotSpec& robot) const {
+  const double top = top_speed();
+  if (robot.max_speed <= top * (1.0 + 1e-9)) return;  // the default 0.075 is 10 × 0.0075 up to rounding
+  auto text = [](double x) {
+    std::ostringstream ss;
+    ss << x;
+    return ss.str();
+  };
+  throw InputError(robot.where, "robot '" + robot.id + "': max_speed " + text(robot.max_speed) +
+                                    " m/s is above what this world's wheels allow, " + text(top) + " m/s (max_wheel_speed " +
+                                    text(max_wheel_speed) + " rad/s × wheel_radius " + text(wheel_radius) +
+                                    " m); lower max_speed or raise the world's max_wheel_speed");
 }
 
 int RobotModel::pushers_needed(double mass, double friction) const {

@@ -72,6 +72,7 @@ class Box2dWorld final : public demir::WorldModel {
     for (const auto& r : team.robots) {
       if (!(r.radius > 0 && std::isfinite(r.radius))) throw demir::InputError(r.where, "robot '" + r.id + "': radius must be > 0 m");
       if (!(r.max_speed >= 0 && std::isfinite(r.max_speed))) throw demir::InputError(r.where, "robot '" + r.id + "': max_speed must be ≥ 0 m/s");
+      model_.check_speed(r);
       if (robot_index_.count(r.id)) throw demir::InputError(r.where, "robot '" + r.id + "' is declared twice");
       robot_index_[r.id] = 0;
       if (r.start) {

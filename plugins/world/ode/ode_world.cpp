@@ -87,6 +87,7 @@ class OdeWorld final : public demir::WorldModel {
       if (!seen.emplace(r.id, 0).second) throw demir::InputError(r.where, "robot '" + r.id + "' is declared twice");
       if (!(r.radius > 0 && std::isfinite(r.radius))) throw demir::InputError(r.where, "robot '" + r.id + "': radius must be > 0 m");
       if (!(r.max_speed >= 0 && std::isfinite(r.max_speed))) throw demir::InputError(r.where, "robot '" + r.id + "': max_speed must be ≥ 0 m/s");
+      model_.check_speed(r);
       if (r.start) check_inside(r.start->position, r.radius, scenario, r.where, "robot '" + r.id + "'");
     }
     for (const auto& ob : scenario.obstacles)

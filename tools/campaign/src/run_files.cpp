@@ -1,5 +1,7 @@
 #include <demir/campaign/run_files.hpp>
+#include <demir/control/robot_model.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -64,7 +66,16 @@ std::string config_yaml(const RunSpec& s) {
     if (std::isfinite(r.capacity)) y << ", capacity: " << num(r.capacity);
     y << ", max_speed: " << num(r.max_speed) << "}\n";
   }
-  y << "world: " << s.world << "\n";
+  if (s.world == "box2d") {
+    // Box2D's wheels reach 0.075 m/s by default and refuse a faster max_speed: turn them fast
+    // enough for the fastest robot drawn.
+    double fastest = 0;
+    for (const auto& r : s.robots) fastest = std::max(fastest, r.max_speed);
+    y << "world:\n  id: box2d\n  params: {max_wheel_speed: " << num(std::ceil(fastest / control::RobotModel{}.wheel_radius))
+      << "}   # rad/s\n";
+  } else {
+    y << "world: " << s.world << "\n";
+  }
   if (s.radio.kind == "ideal") {
     y << "transport: ideal\n";
   } else {

@@ -50,6 +50,11 @@ struct DEMIR_API RobotModel {
   [[nodiscard]] std::pair<double, double> body(const WheelSpeeds& w) const;
   // What a command becomes on this robot: wheel-clamped, then linear capped at `max_speed` (m/s).
   [[nodiscard]] std::pair<double, double> achievable(const RobotCommand& cmd, double max_speed) const;
+  // The fastest straight drive the wheels allow, m/s (max_wheel_speed × wheel_radius).
+  [[nodiscard]] double top_speed() const { return max_wheel_speed * wheel_radius; }
+  // Refuses, at the robot, a max_speed above top_speed(): the wheels would cap it without a word,
+  // and every travel-time cost and time bound computed from max_speed would be wrong.
+  void check_speed(const RobotSpec& robot) const;
 
   // Robots needed to push a box of `mass` (kg) and ground `friction` μ: the least n whose
   // n·max_force beats μ·m·g (g = 9.81 m/s²) by 20 %, so the box moves rather than creeps.

@@ -48,7 +48,8 @@
 #define CRASHES 1
 #endif
 
-mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS };
+/* STATUS_REPLY: the Status a robot committed to a task sends an announcer of it (on_announce) */
+mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS, STATUS_REPLY };
 
 /* kind, task, from, to, members (or kept members of a re-recruit), auction id */
 chan net = [QSIZE] of { mtype, byte, byte, byte, byte, byte };
@@ -68,6 +69,7 @@ byte heard[NR * NT];
 byte coal[NR * NT];   /* the coalition believed to hold a task (0: open), bit per robot */
 byte aw_from[NR * NT], aw_aid[NR * NT];  /* Agent::award_of_: the last Award heard per task */  /* Agent::heard_: auctioneers whose auction of a task is open, bit per robot */
 byte presumed[NR];    /* robots presumed failed, bit per robot */
+byte declined[NR * NT * NR];  /* Agent::declined_: auctions (bit per id) whose Award i declined, per task and auctioneer */
 bool crashed[NR];
 byte crashed_set;     /* the same, bit per robot */
 
@@ -196,6 +198,9 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
      :: cur_t[h_i] == h_t && cur_lead[h_i] == h_from && has(h_mem, h_i) ->
         /* our leader regathers: wait for the newcomers */
         cur_started[h_i] = false; cur_mem[h_i] = h_mem; send(READY, h_t, h_i, h_from, 0, 0)
+     :: cur_t[h_i] == h_t && cur_lead[h_i] != h_from ->
+        /* committed to it in another coalition: tell the announcer, who withdraws (on_status) */
+        send(STATUS_REPLY, h_t, h_i, h_from, cur_mem[h_i], known_ach[h_i])
      :: else ->
         /* same-task conflict: a re-recruit beats a fresh auction, then the lower id (costs equal) */
         if
@@ -227,6 +232,10 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
         :: a_t[h_i] == h_t && !a_awarding[h_i] && a_keep[h_i] == 0 -> broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
         :: else -> skip
         fi
+     :: has(h_mem, h_i) && has(declined[(h_i * NT + h_t) * NR + h_from], h_aid) ->
+        /* an auction whose Award it declined (a retransmission sent before the decline arrived):
+         * its auctioneer has replaced it and never takes it back, so it declines again */
+        send(DECLINE, h_t, h_i, h_from, 0, h_aid)
      :: else ->
         if
         :: cur_t[h_i] == h_t && (cur_auc[h_i] == h_from || cur_lead[h_i] == h_from) ->
@@ -238,7 +247,9 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
            fi;
            if
            :: cur_t[h_i] == NONE && a_t[h_i] == NONE -> commit(h_i, h_t, h_from, h_aid, h_mem); send(ACCEPT, h_t, h_i, h_from, 0, h_aid)
-           :: else -> send(DECLINE, h_t, h_i, h_from, 0, h_aid)
+           :: else ->
+              declined[(h_i * NT + h_t) * NR + h_from] = declined[(h_i * NT + h_t) * NR + h_from] | bit(h_aid);
+              send(DECLINE, h_t, h_i, h_from, 0, h_aid)
            fi
         fi
      fi
@@ -287,7 +298,7 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
      :: cur_t[h_i] != h_t && has(coal[h_i * NT + h_t], h_from) -> coal[h_i * NT + h_t] = 0
      :: else -> skip
      fi
-  :: h_kind == STATUS ->
+  :: h_kind == STATUS || h_kind == STATUS_REPLY ->
      /* Agent::on_status: the achieved list (in aid), then the sender's commitment */
      known_ach[h_i] = known_ach[h_i] | h_aid;
      if :: has(h_aid, 0) -> status_achieved(h_i, 0) :: else -> skip fi;
@@ -379,7 +390,8 @@ proctype Robot(byte i) {
   /* The auction's deadline: award the best bids and self, or cancel (Agent::close_auction) */
   /* The deadline exceeds the radio's worst delay: every announce and bid sent to i before
    * it has arrived or is lost (docs/allocation.md, auction windows). */
-  :: atomic { !crashed[i] && a_t[i] != NONE && !a_awarding[i] && !inbound(i, ANNOUNCE) && !inbound(i, BID) ->
+  :: atomic { !crashed[i] && a_t[i] != NONE && !a_awarding[i] && !inbound(i, ANNOUNCE) && !inbound(i, BID) &&
+              !inbound(i, STATUS_REPLY) ->
        t = a_t[i];
        k = a_bids[i] & ~presumed[i] & ~a_keep[i];
        if :: a_keep[i] == 0 && cur_t[i] == NONE -> k = k | bit(i) :: else -> skip fi;

@@ -11,6 +11,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libisal-dev libmimalloc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  spin
 )
 [[ "${DEMIR_WITH_FUZZ:-0}" == 1 ]] && packages+=(clang libclang-rt-14-dev)
 

@@ -9,7 +9,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 cp "$model" .
 spin -a "$@" coalition.pml >/dev/null
-cc -O2 -DSAFETY -DMEMLIM=4096 -o pan pan.c
+cc -O2 -DSAFETY -DCOLLAPSE -DMEMLIM=${MEMLIM_MB:-4096} -o pan pan.c
 ./pan -m1000000 >pan.out 2>&1 || true
 grep -E "errors:|states, stored|elapsed" pan.out
 if grep -q "errors: 0" pan.out && ! grep -q "Search not completed" pan.out; then

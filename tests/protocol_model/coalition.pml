@@ -48,8 +48,10 @@
 #define CRASHES 1
 #endif
 
-/* STATUS_REPLY: the Status a robot committed to a task sends an announcer of it (on_announce) */
-mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS, STATUS_REPLY };
+/* The answers to an Announce of a task executed or achieved (on_announce): STATUS_REPLY, the
+ * Status of a robot executing it; ACHIEVED_REPLY, the Achieved of a robot that knows it achieved. */
+mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS, STATUS_REPLY,
+          ACHIEVED_REPLY };
 
 /* kind, task, from, to, members (or kept members of a re-recruit), auction id */
 chan net = [QSIZE] of { mtype, byte, byte, byte, byte, byte };
@@ -189,7 +191,9 @@ inline status_achieved(sa_i, sa_t) {
 
 inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
   if
-  :: has(known_ach[h_i], h_t) && h_kind != ACHIEVED -> skip   /* achieved is final: ignored */
+  :: has(known_ach[h_i], h_t) && h_kind == ANNOUNCE -> send(ACHIEVED_REPLY, h_t, h_i, h_from, 0, 0)
+  :: has(known_ach[h_i], h_t) && h_kind != ANNOUNCE && h_kind != ACHIEVED && h_kind != ACHIEVED_REPLY ->
+     skip   /* achieved is final: ignored */
   :: else ->
   if
   :: h_kind == ANNOUNCE ->
@@ -198,14 +202,17 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
      :: cur_t[h_i] == h_t && cur_lead[h_i] == h_from && has(h_mem, h_i) ->
         /* our leader regathers: wait for the newcomers */
         cur_started[h_i] = false; cur_mem[h_i] = h_mem; send(READY, h_t, h_i, h_from, 0, 0)
-     :: cur_t[h_i] == h_t && cur_lead[h_i] != h_from ->
-        /* committed to it in another coalition: tell the announcer, who withdraws (on_status) */
+     :: cur_t[h_i] == h_t && cur_started[h_i] && cur_lead[h_i] != h_from ->
+        /* executing it: tell the announcer, who withdraws (on_status) */
         send(STATUS_REPLY, h_t, h_i, h_from, cur_mem[h_i], known_ach[h_i])
      :: else ->
         /* same-task conflict: a re-recruit beats a fresh auction, then the lower id (costs equal) */
         if
         :: a_t[h_i] == h_t && !a_awarding[h_i] && (h_mem != 0 || h_from < h_i) && a_keep[h_i] == 0 ->
            broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
+        :: a_t[h_i] == h_t && !a_awarding[h_i] && h_mem == 0 && (a_keep[h_i] != 0 || h_from > h_i) ->
+           /* ours wins: the other may have missed our announce, so it hears it again from us */
+           send(ANNOUNCE, h_t, h_i, h_from, a_keep[h_i], a_id[h_i])
         :: else -> skip
         fi;
         if
@@ -232,10 +239,12 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
         :: a_t[h_i] == h_t && !a_awarding[h_i] && a_keep[h_i] == 0 -> broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
         :: else -> skip
         fi
+#ifndef FORGET_DECLINES  /* -DFORGET_DECLINES: the protocol before the fix, which the CI check must catch */
      :: has(h_mem, h_i) && has(declined[(h_i * NT + h_t) * NR + h_from], h_aid) ->
         /* an auction whose Award it declined (a retransmission sent before the decline arrived):
          * its auctioneer has replaced it and never takes it back, so it declines again */
         send(DECLINE, h_t, h_i, h_from, 0, h_aid)
+#endif
      :: else ->
         if
         :: cur_t[h_i] == h_t && (cur_auc[h_i] == h_from || cur_lead[h_i] == h_from) ->
@@ -328,7 +337,7 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
         fi
      :: else -> skip
      fi
-  :: h_kind == ACHIEVED ->
+  :: h_kind == ACHIEVED || h_kind == ACHIEVED_REPLY ->
      known_ach[h_i] = known_ach[h_i] | bit(h_t);
      heard[h_i * NT + h_t] = 0;
      if :: cur_t[h_i] == h_t -> drop_commitment(h_i) :: else -> skip fi;
@@ -391,7 +400,7 @@ proctype Robot(byte i) {
   /* The deadline exceeds the radio's worst delay: every announce and bid sent to i before
    * it has arrived or is lost (docs/allocation.md, auction windows). */
   :: atomic { !crashed[i] && a_t[i] != NONE && !a_awarding[i] && !inbound(i, ANNOUNCE) && !inbound(i, BID) &&
-              !inbound(i, STATUS_REPLY) ->
+              !inbound(i, STATUS_REPLY) && !inbound(i, ACHIEVED_REPLY) ->
        t = a_t[i];
        k = a_bids[i] & ~presumed[i] & ~a_keep[i];
        if :: a_keep[i] == 0 && cur_t[i] == NONE -> k = k | bit(i) :: else -> skip fi;

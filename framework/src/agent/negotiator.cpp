@@ -129,7 +129,12 @@ void Agent::formed(std::uint64_t aid, Outbox& out) {
 
 void Agent::on_announce(const std::string& from, const protocol::Announce& a, const MessageIds& ids, Outbox& out) {
   const int t = ids.task;
-  if (t < 0 || beliefs_.achieved(t)) return;
+  if (t < 0) return;
+  if (beliefs_.achieved(t)) {
+    // The announcer missed its Achieved: it hears it again before its deadline (a round trip).
+    send(from, protocol::Achieved{a.task, {}}, out);
+    return;
+  }
   auto& h = heard_[{from, a.auction}];
   h.announce = a;
   h.task = t;
@@ -150,6 +155,13 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
     drop_commitments([&](const Commitment& m) { return &m == c; });
     dirty_ = true;
   }
+  // We execute the task: the announcer missed its Award (lost) or forgot it. Our Status tells
+  // it, and it withdraws (on_status) before its deadline, a round trip (docs/protocol.md,
+  // Findings 2); else the task would be done twice.
+  if (cur_ && cur_->task == t && cur_->started) {
+    send(from, own_status(), out);
+    return;
+  }
   // Same-task conflict: only the better auction goes on.
   for (auto it = auctions_.begin(); it != auctions_.end(); ++it) {
     auto& mine = it->second;
@@ -158,7 +170,10 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
       withdraw_auction(it->first, "same-task conflict: " + from + " bids lower", out);
       break;
     }
-    return;  // ours is better: the other auctioneer cancels when it hears ours
+    // Ours is better: the other auctioneer withdraws when it hears ours. It may have missed it
+    // (lost), so it hears it again, from us, before its deadline (a round trip).
+    send(from, protocol::Announce{task(t).id, mine.id, mine.reqno, mine.own_cost, mine.keep, mine.deadline}, out);
+    return;
   }
   // Several announces for one task (every idle robot that selected it announced at once): only
   // the best goes on, so a bid in any other would be wasted; bid in the best one heard.
@@ -320,8 +335,16 @@ void Agent::resolve_awards(Outbox& out) {
       }
   std::erase_if(pending, [](const auto& p) { return p.first.empty(); });
   auto reply = [&](const std::string& to, const protocol::Award& a, bool ok, const std::string& why) {
+    if (!ok) declined_[{to, a.auction}] = now_;
     send(to, protocol::Reply{a.task, a.auction, to, ok, why}, out);
   };
+  // An Award of an auction this robot declined: it was replaced there, so it declines again.
+  std::erase_if(pending, [&](const auto& p) {
+    if (!declined_.contains({p.first, p.second.auction})) return false;
+    reply(p.first, p.second, false, "declined before");
+    return true;
+  });
+  if (pending.empty()) return;
   // Awards for what we already hold (a retransmission, or new members): accept again.
   std::vector<std::pair<std::string, protocol::Award>> fresh;
   for (auto& [from, a] : pending) {

@@ -45,18 +45,9 @@ void Agent::heartbeat(Outbox& out) {
                                : std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
   if (periodic_status_ || status_due_ || now_ - last_broadcast_ >= keepalive - 1e-9) {
     status_due_ = false;
-    protocol::Status s;
-    s.x = state_.pose.position.x(), s.y = state_.pose.position.y(), s.heading = state_.pose.heading;
-    if (cur_) {
-      s.task = task(cur_->task).id;
-      s.executing = cur_->started;
-      const auto& b = beliefs_.task(cur_->task);
-      std::string saved = cur_->exec ? cur_->exec->save() : std::string();
-      // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).
-      if (cur_->started) beliefs_.keep_saved(cur_->task, saved, id(), now_);
-      s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
-                         cur_->cost, b.reqno, cur_->members, std::move(saved)});
-    }
+    protocol::Status s = own_status();
+    // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).
+    if (cur_ && cur_->started) beliefs_.keep_saved(cur_->task, s.tasks.front().saved, id(), now_);
     // The achieved list: what was learned since the last status, and all of it at least every
     // failure_timeout, so a robot that missed one learns the rest in that time (they are also
     // announced one by one, by Achieved). Periodic statuses keep sending all of it.
@@ -73,6 +64,7 @@ void Agent::heartbeat(Outbox& out) {
   // only its bidders) is forgotten; its task may be auctioned again, so decide again.
   if (std::erase_if(heard_, [&](const auto& kv) { return now_ - kv.second.heard_at > setup_.config.failure_timeout; }))
     dirty_ = true;
+  std::erase_if(declined_, [&](const auto& kv) { return now_ - kv.second > setup_.config.failure_timeout; });
 
   // Retransmissions: awards not yet answered, and Ready not yet followed by Start. Receivers
   // treat repeats idempotently, so a lost message costs one heartbeat period.
@@ -93,6 +85,20 @@ void Agent::heartbeat(Outbox& out) {
     const auto r = retry_after_.find(cur_->task);
     if (r == retry_after_.end() || now_ >= r->second) recruit("understaffed", out);
   }
+}
+
+protocol::Status Agent::own_status() const {
+  protocol::Status s;
+  s.x = state_.pose.position.x(), s.y = state_.pose.position.y(), s.heading = state_.pose.heading;
+  s.achieved_from = static_cast<std::uint32_t>(beliefs_.achieved_in_order().size());  // an empty window
+  if (cur_) {
+    s.task = task(cur_->task).id;
+    s.executing = cur_->started;
+    const auto& b = beliefs_.task(cur_->task);
+    s.tasks.push_back({s.task, static_cast<int>(TaskState::in_execution), b.precinfo.estimated_achievement_time,
+                       cur_->cost, b.reqno, cur_->members, cur_->exec ? cur_->exec->save() : std::string()});
+  }
+  return s;
 }
 
 void Agent::check_timeouts(Outbox& out) {

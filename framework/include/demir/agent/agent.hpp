@@ -175,6 +175,8 @@ class DEMIR_API Agent {
 
   // precaution
   void heartbeat(Outbox& out);
+  // Where this robot is and what it holds now: a Status without the achieved list.
+  [[nodiscard]] protocol::Status own_status() const;
   void check_timeouts(Outbox& out);
   void lost_member(const std::string& robot, Outbox& out);
   void note_commitment();  // a Status is due when the commitment changed (delta statuses)
@@ -224,6 +226,11 @@ class DEMIR_API Agent {
   std::map<std::uint64_t, OwnAuction> auctions_;
   std::map<std::pair<std::string, std::uint64_t>, HeardAuction> heard_;
   std::vector<std::pair<std::string, protocol::Award>> pending_awards_;
+  // Auctions whose Award this robot declined, (auctioneer, auction) → when it last did: their
+  // auctioneers have replaced it and never take it back, so a retransmission of the Award sent
+  // before the decline arrived is declined again (docs/protocol.md, Findings 1). Kept for
+  // failure_timeout after the last decline, longer than a retransmission can be in flight.
+  std::map<std::pair<std::string, std::uint64_t>, double> declined_;
   std::map<int, double> retry_after_;  // task → earliest time to auction it again
   // Backing off (docs/allocation.md, Livelock): a task whose execution failed here is neither
   // selected, bid for nor joined by this robot until `until`; each failure doubles the wait.

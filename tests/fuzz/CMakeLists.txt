@@ -20,6 +20,7 @@ target_link_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined)
 
 add_library(demir_fuzz_kernel STATIC
   ${kernel}/src/core/error.cpp
+  ${kernel}/src/core/input_file.cpp
   ${kernel}/src/comms/frame.cpp
   ${kernel}/src/protocol/codec.cpp
   ${kernel}/src/config/fields.cpp

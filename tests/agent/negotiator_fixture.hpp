@@ -8,6 +8,8 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace demir::test {
@@ -88,6 +90,15 @@ struct Fixture {
     return out;
   }
 };
+
+// Every message of type T it sent, with its addressee ("" = broadcast).
+template <class T>
+std::vector<std::pair<std::string, T>> sent(const agent::Outbox& out) {
+  std::vector<std::pair<std::string, T>> r;
+  for (const auto& m : out.messages)
+    if (const auto* p = std::get_if<T>(&m.message.body)) r.emplace_back(m.to, *p);
+  return r;
+}
 
 inline std::vector<Reply> replies(const agent::Outbox& out) {
   std::vector<Reply> r;

@@ -12,14 +12,6 @@ namespace {
 
 using namespace demir::test;
 
-template <class T>
-std::vector<std::pair<std::string, T>> sent(const agent::Outbox& out) {
-  std::vector<std::pair<std::string, T>> r;
-  for (const auto& m : out.messages)
-    if (const auto* p = std::get_if<T>(&m.message.body)) r.emplace_back(m.to, *p);
-  return r;
-}
-
 // Finding 1: r3 declines r1's award of a (the tie-break prefers b); b is then cancelled, and a
 // retransmission of r1's award of a, sent before the decline reached r1, arrives. r1 has
 // replaced r3 already, so r3 must decline it again rather than take a.

@@ -13,14 +13,6 @@ namespace {
 
 using namespace demir::test;
 
-template <class T>
-std::vector<std::pair<std::string, T>> sent(const agent::Outbox& out) {
-  std::vector<std::pair<std::string, T>> r;
-  for (const auto& m : out.messages)
-    if (const auto* b = std::get_if<T>(&m.message.body)) r.emplace_back(m.to, *b);
-  return r;
-}
-
 TEST(StormRules, OfSeveralAnnouncesForOneTaskOnlyTheBestGetsABid) {
   Fixture f;
   const auto out = f.deliver({f.msg("r2", Announce{"c", 11, 1, 3.0, {}, 0.0}),

@@ -100,6 +100,20 @@ def generated_cases(tmp):
     long_id = config("long-id.yaml", "team:\n  - {id: \"" + "r" * (4 << 20) + " x\"}\n" +
                      "mission: {tasks: [{id: t1, type: work, relinfo: {duration: 1}}]}\n")
     cases.append(Case("gen/huge-id-bad-char", "config", long_id, "2:10", "robot id 'rrrrrrrr"))
+    # Limits (docs/config.md, "Limits"): a 10 MB task id, which no message could carry; a team
+    # listed robot by robot past 10 000; a mission of 100 001 tasks.
+    huge_task = config("huge-task-id.yaml", "team: [{id: r1}]\nmission: {tasks: [{id: " + "t" * (10 << 20) +
+                       ", type: work, relinfo: {duration: 1}}]}\n")
+    cases.append(Case("gen/huge-task-id", "config", huge_task, "2:24",
+                      "task id of 10485760 bytes is longer than the limit of 256"))
+    team = config("team-over-limit.yaml", "team:\n" + "".join(f"  - {{id: r{i}}}\n" for i in range(10001)) +
+                  "mission: {tasks: [{id: t1, type: work, relinfo: {duration: 1}}]}\n")
+    cases.append(Case("gen/team-over-limit", "config", team, "10002:5",
+                      "a team of more than 10000 robots is over the limit"))
+    tasks = config("tasks-over-limit.yaml", "team: [{id: r1}]\nmission:\n  tasks:\n" +
+                   "".join(f"    - {{id: t{i}, type: work}}\n" for i in range(100001)))
+    cases.append(Case("gen/tasks-over-limit", "config", tasks, "4:5",
+                      "a mission of 100001 tasks is over the limit of 100000"))
     # A mission file handed to `demir run`: validate accepts it (it is a valid mission).
     mission = config("a-mission.yaml", "tasks:\n  - {id: t1, type: work, relinfo: {duration: 1}}\n")
     cases.append(Case("gen/mission-given-to-run", "config", mission, "none",

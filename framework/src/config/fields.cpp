@@ -1,5 +1,7 @@
 #include "fields.hpp"
 
+#include <demir/config/limits.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -45,6 +47,9 @@ std::string id_of(const Params& p, const char* what) {
     if (std::isspace(c) || std::iscntrl(c) || c == ',' || c == '"')
       p.fail("id", std::string(what) + " id '" + (id.size() > 64 ? id.substr(0, 60) + "..." : id) +
                        "' must not contain spaces, commas, quotes or control characters");
+  if (id.size() > limits::kMaxNameBytes)
+    p.fail("id", std::string(what) + " id of " + std::to_string(id.size()) + " bytes is longer than the limit of " +
+                     std::to_string(limits::kMaxNameBytes) + " ('" + id.substr(0, 40) + "...')");
   return id;
 }
 
@@ -52,6 +57,9 @@ std::vector<std::string> capability_set(const Params& p, const std::string& key)
   std::vector<std::string> caps = p.strings(key);
   for (const auto& c : caps)
     if (c.empty()) p.fail(key, "'" + key + "': a capability name must not be empty");
+    else if (c.size() > limits::kMaxNameBytes)
+      p.fail(key, "'" + key + "': a capability name of " + std::to_string(c.size()) + " bytes is longer than the limit of " +
+                      std::to_string(limits::kMaxNameBytes) + " ('" + c.substr(0, 40) + "...')");
   std::sort(caps.begin(), caps.end());
   caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
   return caps;

@@ -2,6 +2,7 @@
 #include "error_list.hpp"
 #include "fields.hpp"
 
+#include <demir/config/limits.hpp>
 #include <demir/config/run_config.hpp>
 
 #include <filesystem>
@@ -156,6 +157,11 @@ void read_tasks(const Params& root, Mission& m, ErrorList& errs) {
   if (tasks.empty()) {
     errs.add(InputError(root.has("tasks") ? root.location("tasks") : root.location(),
                         "a mission needs at least one task under 'tasks'"));
+    return;
+  }
+  if (tasks.size() > limits::kMaxTasks) {
+    errs.add(InputError(root.location("tasks"), "a mission of " + std::to_string(tasks.size()) +
+                                                     " tasks is over the limit of " + std::to_string(limits::kMaxTasks)));
     return;
   }
   for (const Params& t : tasks) {

@@ -2,6 +2,7 @@
 #include "error_list.hpp"
 #include "fields.hpp"
 
+#include <demir/config/limits.hpp>
 #include <demir/config/run_config.hpp>
 
 #include <cmath>
@@ -41,8 +42,16 @@ void generate(const Params& g, Team& team, ErrorList& errs) {
   if (!g.is_map()) g.fail(std::string("'generate': expected a mapping {count, prefix, capabilities, ...}, found ") + detail::kind_of(g));
   errs.add(g.unknown_keys(kGenerateKeys));
   const long count = g.required_integer("count");
-  if (count < 1 || count > 10000) g.fail("count", "'count': expected 1 to 10000 robots, found " + std::to_string(count));
+  const long max = static_cast<long>(limits::kMaxRobots);
+  if (count < 1 || count > max)
+    g.fail("count", "'count': expected 1 to " + std::to_string(max) + " robots, found " + std::to_string(count));
+  if (team.robots.size() + static_cast<std::size_t>(count) > limits::kMaxRobots)
+    g.fail("count", "'count': " + std::to_string(count) + " more robots make the team larger than the limit of " +
+                        std::to_string(max) + " robots");
   const std::string prefix = g.string("prefix", "r");
+  if (prefix.size() + std::to_string(count).size() > limits::kMaxNameBytes)
+    g.fail("prefix", "'prefix': generated ids would be longer than the limit of " + std::to_string(limits::kMaxNameBytes) +
+                         " bytes");
   RobotSpec body;
   body.where = g.location();
   read_body(g, body, errs);
@@ -63,6 +72,8 @@ void read_robot(const Params& r, Team& team, ErrorList& errs) {
     return;
   }
   errs.add(r.unknown_keys(kRobotKeys));
+  if (team.robots.size() >= limits::kMaxRobots)
+    r.fail("a team of more than " + std::to_string(limits::kMaxRobots) + " robots is over the limit");
   RobotSpec spec;
   spec.where = r.location();
   spec.id = detail::id_of(r, "robot");
@@ -88,7 +99,12 @@ Team read_team(const Params& root, ErrorList& errs) {
   if (t.is_map()) {
     errs.attempt([&] { read_robot(t, team, errs); });
   } else if (t.is_sequence()) {
-    for (std::size_t i = 0; i < t.size(); ++i) errs.attempt([&] { read_robot(t.at(i), team, errs); });
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::size_t errors = errs.size();
+      errs.attempt([&] { read_robot(t.at(i), team, errs); });
+      // A full team refused an entry: one error for it, not one for every entry after.
+      if (team.robots.size() >= limits::kMaxRobots && errs.size() > errors) break;
+    }
   } else {
     errs.add(InputError(t.location(), std::string("'team': expected a list of robots or {generate: {...}}, found ") +
                                           detail::kind_of(t)));
@@ -334,6 +350,8 @@ RunConfig parse_run_config(const Params& root) {
   read_failures(root, c, errs);  // after time_limit, which bounds the failure times
   if (c.time_step > c.time_limit)
     errs.add(InputError(root.location("time_step"), "'time_step' must not exceed 'time_limit'"));
+  else if (const auto why = limits::steps_over_limit(c.time_step, c.time_limit))
+    errs.add(InputError(root.has("time_step") ? root.location("time_step") : root.location("time_limit"), *why));
   errs.attempt([&] {
     const long n = root.integer("max_task_failures", c.max_task_failures);
     if (n < 1 || n > 1000000)

@@ -1,5 +1,6 @@
 #include <demir/psplib/conversion.hpp>
 
+#include <demir/config/limits.hpp>
 #include <demir/core/error.hpp>
 
 #include <charconv>
@@ -92,6 +93,14 @@ Converted convert(const Instance& inst) {
     out.mission.add(std::move(t));
   }
   out.mission.index();
+  // One robot per unit of capacity: a team over the limit is refused here, where the
+  // capacities are written, rather than in the config the import would write.
+  std::size_t units = 0;
+  for (const int c : inst.capacities) units += static_cast<std::size_t>(std::max(c, 0));
+  if (units > limits::kMaxRobots)
+    throw InputError(SourceLocation{inst.file, inst.capacities_line, 1},
+                     "the capacities sum to " + std::to_string(units) + " units, one robot each: over the limit of " +
+                         std::to_string(limits::kMaxRobots) + " robots in a team");
   for (std::size_t r = 0; r < inst.capacities.size(); ++r)
     for (int u = 1; u <= inst.capacities[r]; ++u) {
       RobotSpec robot;
@@ -124,6 +133,7 @@ RunConfig run_config(const Instance& inst, const ConversionOptions& options) {
   if (!(config.time_step > 0) || config.time_step > config.time_limit)
     throw InputError("time step " + number(config.time_step) + " s: expected more than 0 and at most the time limit (" +
                      number(config.time_limit) + " s)");
+  if (const auto why = limits::steps_over_limit(config.time_step, config.time_limit)) throw InputError(*why);
   validate_staffing(config.mission, config.team);  // as reading the config back checks it
   return config;
 }

@@ -205,7 +205,7 @@ class Reader {
     if (l.tokens.size() != static_cast<std::size_t>(k))
       fail(l, "expected " + std::to_string(k) + " capacities, found " + std::to_string(l.tokens.size()));
     for (const auto& t : l.tokens) inst.capacities.push_back(integer(l, t, "a capacity"));
-    capacity_line_ = l.number;
+    capacity_line_ = inst.capacities_line = l.number;
   }
 
   void check_number(const Line& l, int expected) const {

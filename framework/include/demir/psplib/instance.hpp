@@ -25,6 +25,7 @@ struct Instance {
   int horizon{0};                // the file's trivial upper bound
   std::vector<Job> jobs;         // jobs[i].number == i + 1; job 1 the source, the last the sink
   std::vector<int> capacities;   // per renewable resource
+  int capacities_line{0};        // the line of the file that gives them
 
   [[nodiscard]] std::size_t resources() const { return capacities.size(); }
 };

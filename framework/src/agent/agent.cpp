@@ -1,6 +1,7 @@
 // The agent's tick, message dispatch and cost helpers. Negotiation is in negotiator.cpp, the
 // precaution routines in precaution.cpp; docs/allocation.md explains the rules.
 #include <demir/agent/agent.hpp>
+#include <demir/protocol/timing.hpp>
 #include <demir/staffing/reqno_rule.hpp>
 #include <demir/staffing/staffing.hpp>
 
@@ -48,12 +49,15 @@ Agent::Agent(AgentSetup setup)
   periodic_status_ = setup_.config.periodic_statuses;
   defer_announce_ = setup_.config.defer_announce;
   for (const auto& t : setup_.mission->tasks()) {
+    const auto ct = setup_.cost_functions.find(t.type);
+    cost_function_of_.push_back(ct == setup_.cost_functions.end() ? nullptr : ct->second.get());
     const auto tt = setup_.task_types.find(t.type);
-    if (tt == setup_.task_types.end() || !tt->second) {
+    type_of_.push_back(tt == setup_.task_types.end() ? nullptr : tt->second.get());
+    if (!type_of_.back()) {
       required_.emplace_back();
       continue;
     }
-    auto req = tt->second->required_capabilities();
+    auto req = type_of_.back()->required_capabilities();
     std::sort(req.begin(), req.end());
     required_.emplace_back(std::move(req));
   }
@@ -257,12 +261,7 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
 
 // ---- timing -----------------------------------------------------------------------------
 
-// A message and its answer: the worst delivery delay each way, plus a tick each way (a message
-// is read at the first tick after it is due, and answered then).
-double Agent::round_trip() const {
-  const double d = setup_.delivery_delay;
-  return d > 0 ? 2.0 * (d + dt_) : 0.0;
-}
+double Agent::round_trip() const { return protocol::round_trip(setup_.delivery_delay, dt_); }
 
 // agent.auction_deadline when set; else, over a radio that delays, long enough for the announce
 // to reach every bidder and its bid to come back; else 0 (the quiet round closes it: with
@@ -275,30 +274,30 @@ double Agent::auction_window() const {
 // ---- costs and slots -------------------------------------------------------------------
 
 double Agent::cost_from(int t, const Pose2& from) const {
-  const auto& tk = task(t);
-  const auto ct = setup_.cost_functions.find(tk.type);
-  const auto tt = setup_.task_types.find(tk.type);
-  if (ct == setup_.cost_functions.end() || !ct->second) return kInf;
-  const CostQuery q{tk, setup_.spec, from, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
-  const double c = ct->second->cost(q);
-  return std::isnan(c) ? kInf : c;
+  const auto i = static_cast<std::size_t>(t);
+  const CostFunction* f = cost_function_of_[i];
+  if (!f) return kInf;
+  if (cost_memo_.empty()) cost_memo_.resize(type_of_.size());
+  auto& m = cost_memo_[i];
+  if (m.valid && m.view == view_.version() && m.from.position == from.position && m.from.heading == from.heading)
+    return m.cost;
+  const double c = f->cost(CostQuery{task(t), setup_.spec, from, view_, type_of_[i]});
+  m = {from, view_.version(), std::isnan(c) ? kInf : c, true};
+  return m.cost;
 }
 
 Pose2 Agent::final_pose(const Commitment& c) const {
   const auto& tk = task(c.task);
-  const auto tt = setup_.task_types.find(tk.type);
-  if (tt != setup_.task_types.end() && tt->second)
-    if (const auto at = tt->second->final_location(tk, view_)) return Pose2{*at, state_.pose.heading};
-  const auto& t = setup_.task_types.find(tk.type);
-  if (t != setup_.task_types.end() && t->second)
-    if (const auto at = t->second->start_location(tk, view_)) return Pose2{*at, state_.pose.heading};
+  if (const TaskType* type = type_of_[static_cast<std::size_t>(c.task)]) {
+    if (const auto at = type->final_location(tk, view_)) return Pose2{*at, state_.pose.heading};
+    if (const auto at = type->start_location(tk, view_)) return Pose2{*at, state_.pose.heading};
+  }
   return state_.pose;
 }
 
 double Agent::remaining(const Commitment& c) const {
-  const auto& tk = task(c.task);
-  const auto tt = setup_.task_types.find(tk.type);
-  const double duration = tt != setup_.task_types.end() && tt->second ? tt->second->estimated_duration(tk, view_) : 0;
+  const TaskType* type = type_of_[static_cast<std::size_t>(c.task)];
+  const double duration = type ? type->estimated_duration(task(c.task), view_) : 0;
   if (c.started) return std::max(0.0, c.started_at + duration - now_);
   return cost_from(c.task, state_.pose);
 }
@@ -321,8 +320,8 @@ bool Agent::backing_off(int t) const {
 
 bool Agent::barred_now(int t) const {
   if (backing_off(t)) return true;
-  const auto tt = setup_.task_types.find(task(t).type);
-  return tt != setup_.task_types.end() && tt->second && !tt->second->can_begin(task(t), state_);
+  const TaskType* type = type_of_[static_cast<std::size_t>(t)];
+  return type && !type->can_begin(task(t), state_);
 }
 
 double Agent::my_cost(int t) const {
@@ -457,12 +456,10 @@ bool Agent::defers_announce(int t) const {
     const auto& spec = setup_.team->robots[r];  // beliefs hold the team in its order
     const auto& n = beliefs_.news(static_cast<int>(r));
     if (!n.known_position) continue;
-    const auto& tk = task(t);
-    const auto ct = setup_.cost_functions.find(tk.type);
-    const auto tt = setup_.task_types.find(tk.type);
-    if (ct == setup_.cost_functions.end() || !ct->second) continue;
-    const CostQuery q{tk, spec, Pose2{n.position, 0.0}, view_, tt == setup_.task_types.end() ? nullptr : tt->second.get()};
-    if (ct->second->cost(q) == cost_from(t, state_.pose)) return true;
+    const CostFunction* f = cost_function_of_[static_cast<std::size_t>(t)];
+    if (!f) continue;
+    const CostQuery q{task(t), spec, Pose2{n.position, 0.0}, view_, type_of_[static_cast<std::size_t>(t)]};
+    if (f->cost(q) == cost_from(t, state_.pose)) return true;
   }
   return false;
 }

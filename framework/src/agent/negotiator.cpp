@@ -408,9 +408,8 @@ void Agent::commit(int t, const std::string& auctioneer, std::uint64_t auction, 
   c.members = std::move(members);
   c.cost = cost;
   const auto& tk = task(t);
-  const auto tt = setup_.task_types.find(tk.type);
-  if (tt != setup_.task_types.end() && tt->second) {
-    c.exec = std::make_unique<Executor>(*tt->second, tk, setup_.spec, view_, c.members);
+  if (const TaskType* type = type_of_[static_cast<std::size_t>(t)]) {
+    c.exec = std::make_unique<Executor>(*type, tk, setup_.spec, view_, c.members);
     c.exec->mutable_task().slots = slots(t);
   }
   if (as_next) {
@@ -532,8 +531,8 @@ void Agent::maybe_start(Outbox& out) {
   emit({.type = "task_started", .task = task(c.task).id, .robots = c.members}, out);
   send("", protocol::Start{task(c.task).id, c.members}, out);
   const auto& tk = task(c.task);
-  const auto tt = setup_.task_types.find(tk.type);
-  const double d = tt != setup_.task_types.end() && tt->second ? tt->second->estimated_duration(tk, view_) : 0.0;
+  const TaskType* type = type_of_[static_cast<std::size_t>(c.task)];
+  const double d = type ? type->estimated_duration(tk, view_) : 0.0;
   beliefs_.mark_in_execution(c.task, c.members, c.cost, now_ + d);
 }
 

@@ -318,7 +318,8 @@ void DptssSelector::on_costs_changed(const BeliefSnapshot& s) {
     throw InputError("DptssSelector: the snapshot is not of the mission the selector was built for");
   State& st = *state_;
   for (auto& [cost, i] : st.actives) st.cost_key[static_cast<std::size_t>(i)] = cost = st.cost_of(s, i);
-  std::sort(st.actives.begin(), st.actives.end());
+  // Usually nothing moved (an idle robot, a world without space): a check, not a sort.
+  if (!std::is_sorted(st.actives.begin(), st.actives.end())) std::sort(st.actives.begin(), st.actives.end());
 }
 
 Decision DptssSelector::decide(const BeliefSnapshot& s) const {

@@ -282,6 +282,20 @@ class DEMIR_API Agent {
   // By task index: its type's required capabilities, sorted (empty optional: no such type
   // loaded). fits() asked the plugin and sorted its answer for every robot it checked.
   std::vector<std::optional<std::vector<std::string>>> required_;
+  // By task index: its type and cost function as loaded (null: none), found once instead of by
+  // name at every cost the selection asks for.
+  std::vector<const TaskType*> type_of_;
+  std::vector<const CostFunction*> cost_function_of_;
+  // cost_from()'s last answer per task. A cost is a function of the task, the robot, the pose it
+  // is reached from and the objects the robot believes in (view_.version()); the selection asks
+  // for every eligible task at every decision, mostly from the same pose.
+  struct CostMemo {
+    Pose2 from;
+    std::uint64_t view{0};
+    double cost{0.0};
+    bool valid{false};
+  };
+  mutable std::vector<CostMemo> cost_memo_;
   // The mission's capabilities as bits (at most 64, else `masks` is off and fits() compares
   // names): each robot's (by index), each task's required ones and each task's slots' (by task
   // index, in the mission's slot order; a run-time reqno changes counts, not capabilities).

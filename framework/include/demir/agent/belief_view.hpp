@@ -24,14 +24,23 @@ class BeliefView final : public WorldView {
   void set_now(double t) { now_ = t; }
   // The camera's detections replace the mission's poses from then on.
   void perceive(const RobotState& state) {
-    for (const auto& d : state.seen) seen_[d.object] = d.pose;
+    for (const auto& d : state.seen) {
+      const auto [it, fresh] = seen_.try_emplace(d.object, d.pose);
+      if (!fresh && it->second.position == d.pose.position && it->second.heading == d.pose.heading) continue;
+      it->second = d.pose;
+      ++version_;
+    }
   }
+  // Changes whenever an object's believed pose does (what a cost may depend on besides the
+  // clock, which no cost reads).
+  [[nodiscard]] std::uint64_t version() const { return version_; }
 
  private:
   const Scenario& scenario_;
   bool spatial_;
   double now_{0.0};
   std::map<std::string, Pose2> seen_;
+  std::uint64_t version_{0};
 };
 
 }  // namespace demir::agent

@@ -29,6 +29,7 @@ add_library(demir_fuzz_kernel STATIC
   ${kernel}/src/config/mission_loader.cpp
   ${kernel}/src/config/run_config_loader.cpp
   ${kernel}/src/config/staffing.cpp
+  ${kernel}/src/staffing/slot_rows.cpp
   ${kernel}/src/staffing/staffing.cpp
   ${kernel}/src/mission/mission.cpp
   ${kernel}/src/psplib/instance.cpp

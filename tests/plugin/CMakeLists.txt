@@ -14,3 +14,9 @@ target_compile_definitions(test_plugin_loader PRIVATE
 add_dependencies(test_plugin_loader ${broken_targets} gpr)
 demir_warnings(test_plugin_loader)
 gtest_discover_tests(test_plugin_loader)
+
+add_executable(test_plugin_boundary boundary_forwarding_test.cpp)
+target_link_libraries(test_plugin_boundary PRIVATE GTest::gtest_main)
+target_compile_definitions(test_plugin_boundary PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+demir_warnings(test_plugin_boundary)
+gtest_discover_tests(test_plugin_boundary)

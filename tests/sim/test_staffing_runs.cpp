@@ -38,4 +38,28 @@ TEST(StaffingRuns, TwoSlotsAchievedWithTheVersatileRobotListedLast) {
                           "two_slots_xy_last");
 }
 
+// The stop rule judges the robots still alive by the same rule as validation, capacity
+// included: once the only robot with enough capacity for the task fails, the run says so
+// instead of waiting for its time limit.
+TEST(StaffingRuns, UnachievableOnceTheOnlyRobotWithEnoughCapacityFails) {
+  const auto cfg = config_from("capacity_left", R"(team:
+  - {id: r1, capabilities: [x], capacity: 10}
+  - {id: r2, capabilities: [x], capacity: 1}
+world: abstract
+time_step: 0.1
+time_limit: 120
+)",
+                               R"(
+mission: {name: capacity_left}
+tasks:
+  - {id: T, type: work, reqcap: [x], reqcs: 5, relinfo: {duration: 50}}
+)");
+  sim::RunOptions opt;
+  opt.failures = {{"r1", 2.0}};
+  const auto r = run_checked(cfg, opt, "capacity_left");
+  EXPECT_FALSE(r.achieved);
+  EXPECT_EQ(r.reason, "unachievable: no robots left for T");
+  EXPECT_LT(r.end_time, 3.0);
+}
+
 }  // namespace

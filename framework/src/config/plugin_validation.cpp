@@ -8,6 +8,7 @@
 #include <demir/interfaces/transport.hpp>
 #include <demir/interfaces/world_model.hpp>
 #include <demir/plugin/loader.hpp>
+#include <demir/protocol/timing.hpp>
 
 #include <algorithm>
 #include <memory>
@@ -158,11 +159,13 @@ std::vector<std::string> validate_plugins(const RunConfig& config, PluginLoader&
   // checked, and its worst delivery delay bounds the auction window (docs/allocation.md, Timing).
   if (const auto transport = check.make<Transport>(config.transport.id, config.transport.params, config.transport.where)) {
     const double delay = transport->max_delivery_delay(), deadline = config.agent.auction_deadline;
-    if (deadline > 0 && deadline < 2 * delay) {
+    const double needed = protocol::round_trip(delay, config.time_step);
+    if (deadline > 0 && deadline < needed) {
       std::ostringstream msg;
       msg << "'auction_deadline' " << deadline << " s is shorter than an announce and its bids take over transport '"
-          << config.transport.id << "' (2 x its worst delivery delay " << delay
-          << " s): the auction would close before a bid can come back; leave it out to derive it from the transport";
+          << config.transport.id << "' (" << needed << " s: 2 x (its worst delivery delay " << delay
+          << " s + a time step)): the auction would close before a bid can come back; leave it out to derive it "
+             "from the transport";
       const auto& at = config.agent.auction_deadline_where;
       check.errs.add(InputError(at.line > 0 ? at : config.transport.where, msg.str()));
     }

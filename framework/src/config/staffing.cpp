@@ -3,7 +3,7 @@
 #include "error_list.hpp"
 
 #include <demir/config/run_config.hpp>
-#include <demir/staffing/staffing.hpp>
+#include <demir/staffing/slot_rows.hpp>
 
 #include <algorithm>
 #include <sstream>
@@ -71,7 +71,6 @@ void validate_staffing(const Mission& mission, const Team& team,
                                           " slots; at most " + std::to_string(staffing::kMaxSlots) + " are supported"));
       continue;
     }
-    std::vector<staffing::SlotRow> rows(team.robots.size(), 0);  // per robot: the slots it can fill
     std::vector<int> counts;
     bool slots_ok = true;
     for (std::size_t si = 0; si < task.slots.size(); ++si) {
@@ -79,14 +78,11 @@ void validate_staffing(const Mission& mission, const Team& team,
       std::vector<std::string> need;
       std::set_union(slot.capabilities.begin(), slot.capabilities.end(), extra.begin(), extra.end(),
                      std::back_inserter(need));
-      std::vector<const RobotSpec*> capable, able;
-      for (std::size_t r = 0; r < team.robots.size(); ++r) {
-        const RobotSpec& robot = team.robots[r];
+      std::vector<const RobotSpec*> capable, able;  // for the message: which condition fails
+      for (const RobotSpec& robot : team.robots) {
         if (!robot.has_all(need)) continue;
         capable.push_back(&robot);
-        if (robot.capacity < task.reqcs) continue;
-        able.push_back(&robot);
-        rows[r] |= staffing::slot_bit(si);
+        if (staffing::fits(robot, slot, extra, task.reqcs)) able.push_back(&robot);
       }
       const std::size_t count = static_cast<std::size_t>(slot.count);
       const std::string slot_name = task.slots.size() > 1 ? " slot " + std::to_string(si + 1) : "";
@@ -112,6 +108,8 @@ void validate_staffing(const Mission& mission, const Team& team,
     }
     if (!slots_ok || task.slots.size() < 2) continue;
     const int places = task.reqno();
+    std::vector<staffing::SlotRow> rows;
+    for (const RobotSpec& robot : team.robots) rows.push_back(staffing::slot_row(robot, task.slots, extra, task.reqcs));
     const int matched = staffing::max_filled(counts, rows);
     if (matched < places)
       errs.add(InputError(task.where, "task '" + task.id + "' needs " + std::to_string(places) +

@@ -6,7 +6,7 @@
 #include <demir/sim/output_folder.hpp>
 #include <demir/protocol/codec.hpp>
 #include <demir/staffing/reqno_rule.hpp>
-#include <demir/staffing/staffing.hpp>
+#include <demir/staffing/slot_rows.hpp>
 
 #include "decode_cache.hpp"
 #include "livelock_watch.hpp"
@@ -77,13 +77,8 @@ bool staffable(const Task& t, int reqno, const TaskType& type, const Team& team,
   std::vector<int> counts;
   for (const auto& s : slots) counts.push_back(s.count);
   std::vector<staffing::SlotRow> alive;
-  for (const auto& r : team.robots) {
-    if (dead.count(r.id) || !r.has_all(req)) continue;
-    staffing::SlotRow row = 0;
-    for (std::size_t k = 0; k < slots.size(); ++k)
-      if (r.has_all(slots[k].capabilities)) row |= staffing::slot_bit(k);
-    alive.push_back(row);
-  }
+  for (const auto& r : team.robots)
+    if (!dead.count(r.id)) alive.push_back(staffing::slot_row(r, slots, req, t.reqcs));
   return staffing::can_fill(counts, alive);
 }
 

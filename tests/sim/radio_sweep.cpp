@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
 #include <vector>
 
@@ -49,9 +50,40 @@ test::RadioConditions parse_condition(const std::string& text) {
   return c;
 }
 
+
+constexpr const char* kUsage =
+    "usage: demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D]... [--plugins DIR] FILE...\n";
+
+// A number of the command line, or exit 2 saying which option it was for.
+template <class T>
+T number(const std::string& option, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const T v = std::is_same_v<T, int> ? static_cast<T>(std::stoi(text, &used)) : static_cast<T>(std::stoull(text, &used));
+    if (used == text.size() && text.front() != '-') return v;
+  } catch (const std::exception&) {
+  }
+  std::fprintf(stderr, "%s '%s': expected a whole number\n", option.c_str(), text.c_str());
+  std::exit(2);
+}
+
+int sweep(int argc, char** argv);
+
 }  // namespace
 
+// Bad input (an unreadable file, a config the loader refuses) is reported, never thrown out.
 int main(int argc, char** argv) {
+  try {
+    return sweep(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "demir_radio_sweep: %s\n", e.what());
+    return 2;
+  }
+}
+
+namespace {
+
+int sweep(int argc, char** argv) {
   int seeds = 20;
   std::uint64_t first_seed = 1;
   std::vector<test::RadioConditions> conditions;
@@ -66,15 +98,19 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--seeds") seeds = std::stoi(value());
-    else if (a == "--first-seed") first_seed = std::stoull(value());
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    if (a == "--seeds") seeds = number<int>(a, value());
+    else if (a == "--first-seed") first_seed = number<std::uint64_t>(a, value());
     else if (a == "--condition") conditions.push_back(parse_condition(value()));
     else if (a == "--plugins") plugin_dirs.emplace_back(value());
     else files.push_back(a);
   }
   if (conditions.empty()) conditions = {{0.05, 0, 0, 0}, {0.5, 0.5, 0, 0}, {0, 0, 0.3, 0}, {1.0, 0.5, 0.3, 0.1}};
   if (files.empty()) {
-    std::fprintf(stderr, "usage: demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D]... FILE...\n");
+    std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
   auto path = PluginLoader::default_search_path();
@@ -116,3 +152,5 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(scratch);
   return clean ? 0 : 1;
 }
+
+}  // namespace

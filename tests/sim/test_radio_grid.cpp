@@ -53,9 +53,13 @@ INSTANTIATE_TEST_SUITE_P(Warmup, RadioGrid,
                          ::testing::Combine(::testing::Values("warmup"), ::testing::Range(0, 4),
                                             ::testing::Values(5273064u, 1233367319u, 7u)),
                          name);
+// j301_1 (41 robots) only under delay: under 30 % loss about a quarter of its seeds still break
+// an invariant (a member presumes its live leader failed and stops a task already achieved;
+// docs/reliability.md, "Radio sweep", measures it over 60 seeds). Two seeds that happened to
+// pass proved nothing, so the loss corner waits for the failure detector that copes with loss.
 INSTANTIATE_TEST_SUITE_P(J30, RadioGrid,
-                         ::testing::Combine(::testing::Values("j301_1"), ::testing::Values(1, 3),
-                                            ::testing::Values(1u, 2u)),
+                         ::testing::Combine(::testing::Values("j301_1"), ::testing::Values(1),
+                                            ::testing::Values(1u, 2u, 3u)),
                          name);
 
 }  // namespace

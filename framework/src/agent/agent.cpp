@@ -17,6 +17,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A task whose reqcs exceeds the consumable capacity left is out of reach: its cost is
 // infinite, so the robot neither selects nor bids for it (docs/dptss.md, capacity).
 bool affordable(const Task& t, double curcs) { return t.reqcs <= curcs; }
+// FNV-1a: the same seed on every platform, unlike std::hash.
+std::uint64_t seed_of(std::uint64_t seed, const std::string& id) {
+  std::uint64_t h = 1469598103934665603ull ^ seed;
+  for (const unsigned char c : id) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
 }
 
 class Agent::Costs final : public selection::CostOracle {
@@ -42,7 +48,8 @@ Agent::Agent(AgentSetup setup)
     : setup_(std::move(setup)),
       costs_(std::make_unique<Costs>(*this)),
       view_(setup_.mission->scenario, setup_.spatial),
-      beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_, setup_.team_index) {
+      beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_, setup_.team_index),
+      rng_(seed_of(setup_.seed, setup_.spec.id)) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).
@@ -81,6 +88,10 @@ Agent::Agent(AgentSetup setup)
 }
 
 Agent::~Agent() = default;
+
+double Agent::retry_delay() {
+  return setup_.config.heartbeat_period * (0.5 + std::uniform_real_distribution<double>(0.0, 1.0)(rng_));
+}
 
 std::string Agent::current_task() const { return cur_ ? task(cur_->task).id : std::string(); }
 

@@ -61,7 +61,7 @@ void Agent::cancel_auction(std::uint64_t aid, const std::string& reason, Outbox&
   } else {
     send("", protocol::Cancel{task(a.task).id, aid, reason}, out);
   }
-  retry_after_[a.task] = now_ + setup_.config.heartbeat_period;
+  retry_after_[a.task] = now_ + retry_delay();
   // Robots already accepted for this auction drop it on the Cancel; so does self.
   if (cur_ && cur_->auction == aid && cur_->auctioneer == id() && a.keep.empty()) {
     cur_.reset();
@@ -477,7 +477,8 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox
   // Our bid was in the auction that lost: the one that won may still be open for it.
   if (had_bid && !c.reason.starts_with("could not fill")) bid_in_best(t, out);
   // Nobody could staff it just now: everyone waits a heartbeat before trying it again, or all
-  // idle robots would re-announce it at once.
+  // idle robots would re-announce it at once (the same-task conflict rule then picks one, and
+  // the others bid in it).
   if (c.reason.starts_with("could not fill")) retry_after_[t] = now_ + setup_.config.heartbeat_period;
   drop_commitments([&](const Commitment& m) { return m.auctioneer == from && m.auction == c.auction && !m.started; });
   const auto& b = beliefs_.task(t);

@@ -40,6 +40,7 @@ agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& 
   s.config = config.agent;
   s.spatial = spatial;
   s.delivery_delay = delivery_delay;
+  s.seed = config.seed;
   return s;
 }
 

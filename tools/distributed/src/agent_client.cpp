@@ -132,9 +132,10 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
     auto& reply = *rf.mutable_reply();
     reply.set_seq(req.seq());
     if (req.has_start()) {
-      agent = std::make_unique<agent::Agent>(
-          sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial(),
-                               req.start().delivery_delay()));
+      auto setup = sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial(),
+                                         req.start().delivery_delay());
+      setup.seed = req.start().seed();  // the world's, which a --seed of its own may have set
+      agent = std::make_unique<agent::Agent>(std::move(setup));
       reply.set_busy(false);
     } else if (!agent) {
       reply.set_error("request before Start");

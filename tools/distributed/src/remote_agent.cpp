@@ -53,11 +53,12 @@ bool RemoteAgent::call(double now, control::Request request, agent::Outbox& out,
   return true;
 }
 
-void RemoteAgent::start(const Pose2& start, bool spatial, double delivery_delay) {
+void RemoteAgent::start(const Pose2& start, bool spatial, double delivery_delay, std::uint64_t seed) {
   control::Request r;
   to_proto(start, *r.mutable_start()->mutable_start());
   r.mutable_start()->set_spatial(spatial);
   r.mutable_start()->set_delivery_delay(delivery_delay);
+  r.mutable_start()->set_seed(seed);
   agent::Outbox ignored;
   call(0.0, std::move(r), ignored);
 }
@@ -89,7 +90,7 @@ void RemoteAgent::quiet(double now, agent::Outbox& out) {
 sim::AgentFactory remote_agents(WorldServer& server) {
   return [&server](agent::AgentSetup setup) -> std::unique_ptr<sim::AgentEndpoint> {
     auto e = std::make_unique<RemoteAgent>(server, setup.spec.id);
-    e->start(setup.spec.start.value_or(Pose2{}), setup.spatial, setup.delivery_delay);
+    e->start(setup.spec.start.value_or(Pose2{}), setup.spatial, setup.delivery_delay, setup.seed);
     return e;
   };
 }

@@ -30,6 +30,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ struct AgentSetup {
   // sender of every message, and one table stays in cache where one per agent did not. Null, or
   // not the team's: the agent builds its own.
   std::shared_ptr<const IdIndex> team_index;
+  // The run's seed: with the robot's id it seeds the agent's own random draws (retry jitter),
+  // so a run with a given seed negotiates the same way in every process that hosts agents.
+  std::uint64_t seed{0};
 };
 
 struct Outgoing {
@@ -232,6 +236,12 @@ class DEMIR_API Agent {
   // failure_timeout after the last decline, longer than a retransmission can be in flight.
   std::map<std::pair<std::string, std::uint64_t>, double> declined_;
   std::map<int, double> retry_after_;  // task → earliest time to auction it again
+  // How long to wait before auctioning a task again after an auction of it found no coalition:
+  // a heartbeat on average, drawn from [0.5, 1.5) periods, so that robots whose auctions failed
+  // at the same instant (each bound to its own, none bidding in the other's) do not try again
+  // in the same instant forever (docs/allocation.md, Livelock).
+  [[nodiscard]] double retry_delay();
+  std::mt19937_64 rng_;
   // Backing off (docs/allocation.md, Livelock): a task whose execution failed here is neither
   // selected, bid for nor joined by this robot until `until`; each failure doubles the wait.
   struct Backoff {

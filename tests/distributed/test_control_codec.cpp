@@ -116,7 +116,7 @@ TEST(ConfigHash, IgnoresLayoutAndTheDistributedBlockButNotContent) {
   const auto a = config_hash(write("a.yaml", base + "seed: 1\n"));
   const auto b = config_hash(write("b.yaml", "# a comment\n" + base + "seed:   1   # same\ndistributed: {bind: 'tcp://*:7000'}\n"));
   const auto c = config_hash(write("c.yaml", base + "seed: 2\n"));
-  EXPECT_EQ(a.size(), 16u);
+  EXPECT_EQ(a.size(), 64u);
   EXPECT_EQ(a, b) << "comments, spacing and distributed: must not count";
   EXPECT_NE(a, c) << "a different value must";
 }

@@ -4,9 +4,8 @@
 // counted and dropped while the run goes on.
 #include "child.hpp"
 #include "dist_fixture.hpp"
+#include "raw_peer.hpp"
 
-#include <demir/distributed/config_hash.hpp>
-#include <demir/distributed/control_codec.hpp>
 #include <demir/protocol/codec.hpp>
 
 #include <gtest/gtest.h>
@@ -18,37 +17,6 @@ namespace {
 
 using namespace demir::test;
 namespace control = demir::control;
-
-// A hand-driven DEALER speaking (or mangling) the control protocol.
-struct RawPeer {
-  zmq::context_t ctx{1};
-  zmq::socket_t s{ctx, zmq::socket_type::dealer};
-  explicit RawPeer(const std::string& endpoint, const std::string& id = "intruder") {
-    s.set(zmq::sockopt::linger, 0);
-    s.set(zmq::sockopt::routing_id, id);
-    s.connect(endpoint);
-  }
-  void send_raw(const std::string& bytes) { s.send(zmq::buffer(bytes), zmq::send_flags::none); }
-  void send(const control::Frame& f) { send_raw(demir::distributed::encode(f)); }
-  std::optional<control::Frame> next(int ms = 5000) {
-    zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
-    if (zmq::poll(&item, 1, std::chrono::milliseconds(ms)) <= 0) return std::nullopt;
-    zmq::message_t m;
-    (void)s.recv(m);
-    auto d = demir::distributed::decode(m.to_string_view());
-    return d ? std::move(d.frame) : std::nullopt;
-  }
-  control::Welcome hello(const std::string& robot, const std::string& hash) {
-    control::Frame f;
-    f.mutable_hello()->set_robot(robot);
-    f.mutable_hello()->set_config_hash(hash);
-    send(f);
-    auto w = next();
-    return w && w->has_welcome() ? w->welcome() : control::Welcome{};
-  }
-};
-
-std::string warmup_hash() { return demir::distributed::config_hash(demir::load_run_config(kWarmup)); }
 
 int count(const std::vector<nlohmann::json>& events, const std::string& type, const std::string& robot) {
   int n = 0;
@@ -122,7 +90,7 @@ TEST(DistributedFailures, BadPeersAreRefusedCountedAndDroppedWhileTheRunGoesOn) 
   EXPECT_FALSE(unknown.accepted());
   EXPECT_NE(unknown.error().find("no robot 'r9'"), std::string::npos) << unknown.error();
   RawPeer forger(w.endpoint, "forger");
-  const auto mismatch = forger.hello("r1", "0123456789abcdef");
+  const auto mismatch = forger.hello("r1", std::string(32, 'x'));
   EXPECT_FALSE(mismatch.accepted());
   EXPECT_NE(mismatch.error().find("config mismatch"), std::string::npos) << mismatch.error();
 

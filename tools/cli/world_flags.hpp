@@ -19,6 +19,7 @@ struct WorldFlags {
   double timeout{5.0};   // s an agent has to answer a request
   double realtime{0.0};  // simulated time at most this many times wall time; 0 = as fast as possible
   double traj{0.5};      // s between trajectory rows
+  bool insecure{false};  // bind a non-loopback endpoint without CURVE (bind_exposure.hpp)
 };
 
 // Declares the shared flags on `cmd`; the returned object holds their values once parsed.
@@ -34,6 +35,8 @@ inline std::shared_ptr<WorldFlags> add_world_flags(CLI::App* cmd) {
   cmd->add_option("--agent-timeout", f->timeout, "Seconds an agent has to answer a request before it is dead (default 5)");
   cmd->add_option("--realtime-factor", f->realtime, "Run simulated time at most this many times wall time (0: as fast as possible)");
   cmd->add_option("--trajectory-period", f->traj, "Seconds between trajectory rows (0: every step)");
+  cmd->add_flag("--insecure", f->insecure,
+                "Allow binding an endpoint other hosts can reach without CURVE (docs/reliability.md, Security model)");
   return f;
 }
 

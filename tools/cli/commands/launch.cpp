@@ -1,7 +1,7 @@
-// demir launch CONFIG [--out DIR] [--overwrite] [--seed N] [--deterministic-summary] [--agent-timeout S]
+// demir launch CONFIG [--bind EP] [--insecure] [--out DIR] [--overwrite] [--seed N] [--deterministic-summary] [--agent-timeout S]
 //                     [--wait-agents S] [--realtime-factor F] [--trajectory-period S] [--quiet]
-// A distributed run on this machine (docs/distributed.md): starts `demir world` on a free tcp
-// loopback port and one `demir agent` process per robot (this same executable), leaves the
+// A distributed run on this machine (docs/distributed.md): starts `demir world` (by default on a
+// free tcp loopback port; --bind as for the world, --insecure likewise) and one `demir agent` process per robot (this same executable), leaves the
 // usual files in DIR (agents' logs in DIR/agents/), and exits with the world's status. An agent
 // that dies does not end the run; one that refuses its input, or this process being
 // interrupted, stops every child.
@@ -11,6 +11,7 @@
 
 #include <demir/config/run_config.hpp>
 #include <demir/core/error.hpp>
+#include <demir/distributed/bind_exposure.hpp>
 #include <demir/sim/output_folder.hpp>
 
 #include <atomic>
@@ -124,22 +125,29 @@ std::string read_endpoint(int fd, double seconds) {
 std::function<int()> setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("launch", "Run a mission distributed over local processes: one world, one agent per robot");
   const auto f = demir::cli::add_world_flags(cmd);
+  auto bind = std::make_shared<std::string>("tcp://127.0.0.1:0");
+  cmd->add_option("--bind", *bind, "The world's control endpoint (default tcp://127.0.0.1:0: loopback, any free port)");
 
   return [=]() -> int {
     const auto cfg = demir::load_run_config(f->config);  // bad input: exit 2 before any process starts
     (void)demir::cli::seed_flag(f->seed);
+    if (const auto refusal =
+            demir::distributed::insecure_bind_refusal("demir launch", *bind, cfg.distributed.has("curve"), f->insecure);
+        !refusal.empty())
+      throw demir::InputError(refusal);
     const std::string exe = self_exe();
     const std::filesystem::path dir(f->out);
     demir::sim::claim_output_folder(dir, f->overwrite);  // the world then finds it marked as demir's
     std::filesystem::create_directories(dir / "agents");
 
-    std::vector<std::string> world_args{"world", f->config, "--bind", "tcp://127.0.0.1:0", "--out", f->out,
+    std::vector<std::string> world_args{"world", f->config, "--bind", *bind, "--out", f->out,
                                         "--wait-agents", std::to_string(f->wait), "--agent-timeout",
                                         std::to_string(f->timeout), "--realtime-factor", std::to_string(f->realtime),
                                         "--trajectory-period", std::to_string(f->traj)};
     if (!f->seed.empty()) world_args.insert(world_args.end(), {"--seed", f->seed});
     if (f->deterministic) world_args.push_back("--deterministic-summary");
     if (f->quiet) world_args.push_back("--quiet");
+    if (f->insecure) world_args.push_back("--insecure");
 
     g_signal = 0;
     struct sigaction sa{};

@@ -1,13 +1,15 @@
-// demir world CONFIG [--bind EP] [--out DIR] [--seed N] [--deterministic-summary] [--wait-agents S]
+// demir world CONFIG [--bind EP] [--insecure] [--out DIR] [--seed N] [--deterministic-summary] [--wait-agents S]
 //                    [--agent-timeout S] [--realtime-factor F] [--trajectory-period S] [--quiet]
 // The world process of a distributed run (docs/distributed.md): hosts the world model, the
 // transport and the clock, and drives one `demir agent` process per robot in lockstep. Prints
-// "endpoint <EP>" on stdout once bound. Exit status as `demir run`: 0 achieved, 3 not, 2 bad input.
+// "endpoint <EP>" on stdout once bound. Without CURVE, an endpoint other hosts can reach needs
+// --insecure. Exit status as `demir run`: 0 achieved, 3 not, 2 bad input.
 #include "command.hpp"
 #include "seed_flag.hpp"
 #include "world_flags.hpp"
 
 #include <demir/config/run_config.hpp>
+#include <demir/distributed/bind_exposure.hpp>
 #include <demir/distributed/config_hash.hpp>
 #include <demir/distributed/remote_agent.hpp>
 #include <demir/distributed/run_report.hpp>
@@ -39,10 +41,13 @@ std::function<int()> setup(CLI::App& app) {
     demir::distributed::WorldServerOptions so;
     so.bind = *bind;
     for (const auto& r : cfg.team.robots) so.robots.push_back(r.id);
-    so.config_hash = demir::distributed::config_hash(cfg);
+    so.config_key = demir::distributed::config_digest(cfg);
     so.request_timeout = f->timeout;
     so.realtime_factor = f->realtime;
     so.curve = demir::distributed::read_world_curve(cfg.distributed, so.robots);  // CURVE when configured
+    if (const auto refusal = demir::distributed::insecure_bind_refusal("demir world", so.bind, so.curve.has_value(), f->insecure);
+        !refusal.empty())
+      throw demir::InputError(refusal);
     demir::distributed::WorldServer server(so);
     std::cout << "endpoint " << server.endpoint() << std::endl;  // flushed: `demir launch` reads it
     if (!f->quiet) std::cerr << "demir world: waiting for " << so.robots.size() << " agents at " << server.endpoint() << "\n";

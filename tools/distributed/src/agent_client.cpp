@@ -1,10 +1,12 @@
 #include <demir/distributed/agent_client.hpp>
 
+#include "log_limiter.hpp"
 #include "printable.hpp"
 
 #include <demir/core/error.hpp>
 #include <demir/distributed/config_hash.hpp>
 #include <demir/distributed/control_codec.hpp>
+#include <demir/distributed/hello_proof.hpp>
 #include <demir/protocol/codec.hpp>
 #include <demir/sim/agent_setup.hpp>
 
@@ -44,6 +46,8 @@ zmq::socket_t make_agent_socket(zmq::context_t& context, const std::string& robo
                                 const AgentCurve* curve) {
   zmq::socket_t s(context, zmq::socket_type::dealer);
   s.set(zmq::sockopt::linger, 1000);
+  // The world is a peer too: a frame header above the limit drops the connection unread.
+  s.set(zmq::sockopt::maxmsgsize, static_cast<int64_t>(kMaxControlFrameBytes));
   s.set(zmq::sockopt::routing_id, robot + "#" + std::to_string(::getpid()));
   if (curve) apply_client(s, *curve);
   try {
@@ -69,11 +73,13 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
   const auto timeout = std::chrono::milliseconds(static_cast<long>(options.timeout * 1000));
   AgentClientStats stats;
 
+  LogLimiter log("demir agent " + me.id);
   auto send = [&](const control::Frame& f) { dealer.send(zmq::buffer(encode(f)), zmq::send_flags::none); };
   // The next well-formed frame from the world, or nullopt after `timeout` of silence.
   auto next = [&]() -> std::optional<control::Frame> {
     auto deadline = std::chrono::steady_clock::now() + timeout;
     while (true) {
+      log.flush();
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return std::nullopt;
       zmq::pollitem_t item{dealer.handle(), 0, ZMQ_POLLIN, 0};
@@ -86,28 +92,39 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
       } while (parts.back().more());
       if (parts.size() != 1) {
         ++stats.malformed;
-        std::fprintf(stderr, "demir agent %s: dropped a control message of %zu parts\n", me.id.c_str(), parts.size());
+        log.note("dropped a control message of " + std::to_string(parts.size()) + " parts");
         continue;
       }
       auto d = decode(parts[0].to_string_view());
       if (!d) {
         ++stats.malformed;
-        std::fprintf(stderr, "demir agent %s: dropped a control frame: %s\n", me.id.c_str(), d.error.c_str());
+        log.note("dropped a control frame: " + d.error);
         continue;
       }
       return std::move(d.frame);
     }
   };
 
+  // The join (hello_proof.hpp): Hello, the world's Challenge, our Proof, its Welcome.
+  const std::string key = config_digest(config);
   control::Frame hello;
   hello.mutable_hello()->set_robot(me.id);
-  hello.mutable_hello()->set_config_hash(config_hash(config));
   send(hello);
+  auto no_answer = [&] {
+    return std::runtime_error("no answer from the world at " + options.connect + " within " +
+                              std::to_string(options.timeout) + " s");
+  };
   std::optional<control::Frame> f;
-  while ((f = next()) && !f->has_welcome()) ++stats.malformed;  // nothing else may come before Welcome
-  if (!f)
-    throw std::runtime_error("no answer from the world at " + options.connect + " within " +
-                             std::to_string(options.timeout) + " s");
+  // Nothing but a Challenge (or a refusal) may come before Welcome.
+  while ((f = next()) && !f->has_challenge() && !f->has_welcome()) ++stats.malformed;
+  if (!f) throw no_answer();
+  if (f->has_challenge()) {
+    control::Frame proof;
+    proof.mutable_proof()->set_mac(hello_proof(key, f->challenge().nonce(), me.id));
+    send(proof);
+    while ((f = next()) && !f->has_welcome()) ++stats.malformed;
+    if (!f) throw no_answer();
+  }
   if (!f->welcome().accepted()) throw InputError("the world refused robot " + me.id + ": " + f->welcome().error());
   std::fprintf(stderr, "demir agent %s: joined the world at %s\n", me.id.c_str(), options.connect.c_str());
 
@@ -119,7 +136,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
                                      std::to_string(options.timeout) + " s; giving up");
     if (!f->has_request()) {
       ++stats.malformed;
-      std::fprintf(stderr, "demir agent %s: dropped a control frame that is not a request\n", me.id.c_str());
+      log.note("dropped a control frame that is not a request");
       continue;
     }
     const auto& req = f->request();
@@ -148,7 +165,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
       for (const auto& bytes : req.receive().inbox()) {
         auto d = protocol::decode(bytes);
         if (d) inbox.push_back(std::move(*d.message));
-        else std::fprintf(stderr, "demir agent %s: dropped an inbox message: %s\n", me.id.c_str(), d.error.c_str());
+        else log.note("dropped an inbox message: " + d.error);
       }
       agent->receive(req.receive().now(), inbox, out);
       fill(reply, out, *agent);
@@ -158,7 +175,18 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
     } else {
       reply.set_error("unknown request");
     }
-    send(rf);
+    // Over the limit, the world's socket would drop the connection: tell it why instead.
+    const std::string bytes = encode(rf);
+    if (bytes.size() > kMaxControlFrameBytes) {
+      control::Frame too_big;
+      too_big.mutable_reply()->set_seq(req.seq());
+      too_big.mutable_reply()->set_error("its reply of " + std::to_string(bytes.size()) +
+                                         " bytes is above the control frame limit of " +
+                                         std::to_string(kMaxControlFrameBytes));
+      send(too_big);
+      continue;
+    }
+    dealer.send(zmq::buffer(bytes), zmq::send_flags::none);
   }
 }
 

@@ -1,5 +1,6 @@
 #include <demir/distributed/remote_agent.hpp>
 
+#include <demir/comms/printable_id.hpp>
 #include <demir/protocol/codec.hpp>
 
 #include <cstdio>
@@ -22,7 +23,7 @@ bool RemoteAgent::call(double now, control::Request request, agent::Outbox& out,
   if (dead_) return false;
   auto reply = server_.request(robot_, std::move(request));
   if (!reply) {
-    die(now, "no answer within the request timeout");
+    die(now, server_.failure().empty() ? "no answer within the request timeout" : server_.failure());
     return false;
   }
   if (!reply->error().empty()) {
@@ -34,13 +35,13 @@ bool RemoteAgent::call(double now, control::Request request, agent::Outbox& out,
     auto d = protocol::decode(o.payload());
     if (!d) {
       ++stats.bad_payloads;
-      std::fprintf(stderr, "demir world: dropped a message from robot %s's outbox: %s\n", robot_.c_str(), d.error.c_str());
+      server_.note("dropped a message from robot " + robot_ + "'s outbox: " + d.error);
       continue;
     }
     if (d.message->sender != robot_) {
       ++stats.spoofed;
-      std::fprintf(stderr, "demir world: dropped a message from robot %s's outbox that claims sender '%s'\n",
-                   robot_.c_str(), d.message->sender.c_str());
+      server_.note("dropped a message from robot " + robot_ + "'s outbox that claims sender '" +
+                   comms::printable(d.message->sender, 64) + "'");
       continue;
     }
     out.messages.push_back({o.to(), std::move(*d.message)});

@@ -23,6 +23,9 @@ void write_report(const std::filesystem::path& file, const std::string& endpoint
   j["curve"] = stats.curve;
   j["spoofed_hellos"] = stats.spoofed_hellos;
   j["curve_refused"] = stats.curve_refused;
+  j["log_lines_suppressed"] = stats.log_lines_suppressed;
+  j["largest_frame_received"] = stats.largest_frame_received;
+  j["largest_frame_sent"] = stats.largest_frame_sent;
   std::ofstream(file) << j.dump(2) << '\n';
 }
 

@@ -14,7 +14,7 @@
 
 namespace demir::distributed {
 
-inline constexpr std::uint32_t kControlVersion = 1;
+inline constexpr std::uint32_t kControlVersion = 2;  // 2: the challenge–response join
 // A Reply carries one tick's outbox; the kernel caps one agent message at 256 KiB, and an
 // outbox of thousands of them is a broken or hostile peer.
 inline constexpr std::size_t kMaxControlFrameBytes = 16u * 1024 * 1024;

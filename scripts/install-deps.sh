@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
   spin
+  iproute2   # `ip netns`: the distributed test over network namespaces (tests/distributed/test_netns.cpp)
 )
 [[ "${DEMIR_WITH_FUZZ:-0}" == 1 ]] && packages+=(clang libclang-rt-14-dev)
 

@@ -1,10 +1,13 @@
 #pragma once
 // Child processes for the distributed tests: the real `demir` executable, started with
-// fork/exec, its stdout readable (for the world's "endpoint" line), killable by pid.
+// fork/exec, its stdout readable (for the world's "endpoint" line), killable by pid; optionally
+// inside a network namespace (netns.hpp).
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <optional>
+#include <sched.h>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -16,7 +19,8 @@ namespace demir::test {
 class Child {
  public:
   // Starts DEMIR_CLI with `args`; stdout goes to a pipe (read_line), stderr to `log` (appended).
-  Child(const std::vector<std::string>& args, const std::string& log) {
+  // With `netns`, in the network namespace of that name (/run/netns/NAME, as `ip netns` makes).
+  Child(const std::vector<std::string>& args, const std::string& log, const std::string& netns = "") {
     int fds[2];
     if (::pipe(fds) != 0) return;
     pid_ = ::fork();
@@ -25,6 +29,14 @@ class Child {
       ::close(fds[0]);
       ::close(fds[1]);
       if (std::FILE* f = std::fopen(log.c_str(), "a")) ::dup2(::fileno(f), STDERR_FILENO);
+      if (!netns.empty()) {
+        const int ns = ::open(("/run/netns/" + netns).c_str(), O_RDONLY | O_CLOEXEC);
+        if (ns < 0 || ::setns(ns, CLONE_NEWNET) != 0) {
+          std::perror(("setns " + netns).c_str());
+          ::_exit(126);
+        }
+        ::close(ns);
+      }
       std::vector<char*> argv;
       static std::string exe = DEMIR_CLI;
       argv.push_back(exe.data());

@@ -240,6 +240,8 @@ TEST(Strangers, ATwoGibFrameHeaderDoesNotGrowTheWorld) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const long peak = status_kb(w.child->pid(), "VmHWM:");
   ASSERT_GT(peak, 0);
+  RecordProperty("world_peak_kb", static_cast<int>(peak));
+  std::printf("world peak resident memory %ld kB (%ld kB before), %zu MiB streamed\n", peak, before, streamed >> 20);
   EXPECT_LT(peak, 64 * 1024) << "the world's peak resident memory is " << peak / 1024 << " MB (" << before / 1024
                              << " MB before) after " << (streamed >> 20) << " MiB of a 2 GiB frame";
 

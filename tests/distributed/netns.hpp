@@ -21,7 +21,11 @@ class Lab {
     const std::string probe = "demirprobe" + std::to_string(::getpid());
     if (std::system(("ip netns add " + probe + " >/dev/null 2>&1").c_str()) != 0)
       return "`ip netns add` failed: no privilege to make network namespaces here (a container without CAP_SYS_ADMIN?)";
-    (void)std::system(("ip netns del " + probe + " >/dev/null 2>&1").c_str());
+    const std::string veth = "dprobe" + std::to_string(::getpid() % 100000);
+    const bool veth_ok =
+        std::system(("ip -n " + probe + " link add " + veth + "a type veth peer name " + veth + "b >/dev/null 2>&1").c_str()) == 0;
+    (void)std::system(("ip netns del " + probe + " >/dev/null 2>&1").c_str());  // and the pair in it
+    if (!veth_ok) return "`ip link add ... type veth` failed: no veth support (kernel module veth) here";
     return "";
   }
 

@@ -10,6 +10,7 @@
 #include <demir/distributed/bind_exposure.hpp>
 #include <demir/distributed/config_hash.hpp>
 #include <demir/distributed/hello_proof.hpp>
+#include <demir/distributed/world_server.hpp>
 
 #include <gtest/gtest.h>
 
@@ -289,6 +290,26 @@ TEST(Strangers, AnEndpointOtherHostsReachNeedsInsecureWithoutCurve) {
   EXPECT_EQ(line.rfind("endpoint tcp://0.0.0.0:", 0), 0u) << line << slurp(log);
   EXPECT_EQ(world.wait(20), 2);
   EXPECT_NE(slurp(log).find("no agent joined"), std::string::npos) << slurp(log);
+}
+
+TEST(Strangers, TheWorldSendsNoFrameAboveTheLimitAndSaysWhy) {
+  // A world of one robot with a 1 KiB frame limit; a hand-driven agent joins it.
+  demir::distributed::WorldServerOptions so;
+  so.robots = {"r1"};
+  so.config_key = std::string(32, 'k');
+  so.max_frame = 1024;
+  demir::distributed::WorldServer server(so);
+  RawPeer agent(server.endpoint(), "r1#raw");
+  std::thread join([&] { EXPECT_TRUE(agent.hello("r1", so.config_key).accepted()); });
+  server.wait_for_agents(10);
+  join.join();
+  // A Step whose state is 2 KiB: refused before sending, with the reason.
+  control::Request step;
+  step.mutable_step()->set_now(1.0);
+  for (int i = 0; i < 256; ++i) step.mutable_step()->mutable_state()->add_proximity(0.5);
+  EXPECT_FALSE(server.request("r1", step));
+  EXPECT_NE(server.failure().find("above the control frame limit of 1024"), std::string::npos) << server.failure();
+  EXPECT_FALSE(agent.next(300)) << "the oversized request reached the agent";
 }
 
 TEST(Strangers, OnlyLoopbackAndLocalEndpointsCountAsPrivate) {

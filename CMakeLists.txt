@@ -15,10 +15,17 @@ option(DEMIR_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(DEMIR_BUILD_TESTS "Build the test suite" ON)
 option(DEMIR_BUILD_BENCH "Build the benchmarks" ON)
 option(DEMIR_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(DEMIR_SANITIZE "Build everything with AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake)
 include(DemirWarnings)
+if(DEMIR_SANITIZE)
+  # Every target, plugins included (they are loaded into sanitized executables), and no
+  # recovery: a finding fails the test that caused it (docs/testing.md, "Sanitizers").
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every plugin lands in one folder of the build tree, which the loader searches first.
 set(DEMIR_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/lib/demir/plugins)

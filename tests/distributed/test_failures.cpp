@@ -97,7 +97,10 @@ TEST(DistributedFailures, BadPeersAreRefusedCountedAndDroppedWhileTheRunGoesOn) 
   // The real agents; then a second agent for r1, which must be refused.
   std::vector<std::unique_ptr<Child>> agents;
   for (const char* r : {"r1", "r2", "r3", "r4"}) agents.push_back(w.agent(r));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Until the real r1 has joined (a fixed pause lost that race on a slow, sanitized build).
+  for (int i = 0; i < 300 && slurp(w.out / "world.log").find("robot r1 joined") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(slurp(w.out / "world.log").find("robot r1 joined"), std::string::npos) << "the real r1 never joined";
   RawPeer twin(w.endpoint, "twin");
   const auto second = twin.hello("r1", hash);
   EXPECT_FALSE(second.accepted());

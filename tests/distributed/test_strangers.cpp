@@ -243,8 +243,14 @@ TEST(Strangers, ATwoGibFrameHeaderDoesNotGrowTheWorld) {
   ASSERT_GT(peak, 0);
   RecordProperty("world_peak_kb", static_cast<int>(peak));
   std::printf("world peak resident memory %ld kB (%ld kB before), %zu MiB streamed\n", peak, before, streamed >> 20);
-  EXPECT_LT(peak, 64 * 1024) << "the world's peak resident memory is " << peak / 1024 << " MB (" << before / 1024
-                             << " MB before) after " << (streamed >> 20) << " MiB of a 2 GiB frame";
+#ifdef __SANITIZE_ADDRESS__
+  // AddressSanitizer's shadow memory and quarantine alone are past 64 MB: what the frame adds.
+  EXPECT_LT(peak - before, 32 * 1024)
+#else
+  EXPECT_LT(peak, 64 * 1024)
+#endif
+      << "the world's peak resident memory is " << peak / 1024 << " MB (" << before / 1024 << " MB before) after "
+      << (streamed >> 20) << " MiB of a 2 GiB frame";
 
   // The world goes on: the real agents join and the mission completes.
   auto agents = real_agents(w);

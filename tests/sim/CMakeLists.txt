@@ -35,6 +35,6 @@ foreach(p IN ITEMS kinematic abstract box2d ode work pickup deliver push inspect
 endforeach()
 # The sweep tool's command line: help, and bad input refused with exit 2 (never an exception).
 add_test(NAME sim.radio_sweep_cli COMMAND bash -c "set -o pipefail; \
-  $<TARGET_FILE:demir_radio_sweep> --help | grep -q '^usage: demir_radio_sweep' && \
-  { $<TARGET_FILE:demir_radio_sweep> --seeds many x.yaml 2>&1; test $? -eq 2; } | grep -q -e \"--seeds 'many': expected a whole number\" && \
-  { $<TARGET_FILE:demir_radio_sweep> --seeds 1 /nonexistent.yaml 2>&1; test $? -eq 2; } | grep -q '^demir_radio_sweep: .*nonexistent.yaml'")
+  $<TARGET_FILE:demir_radio_sweep> --help | grep '^usage: demir_radio_sweep' >/dev/null && \
+  { $<TARGET_FILE:demir_radio_sweep> --seeds many x.yaml 2>&1; test $? -eq 2; } | grep -e \"--seeds 'many': expected a whole number\" >/dev/null && \
+  { $<TARGET_FILE:demir_radio_sweep> --seeds 1 /nonexistent.yaml 2>&1; test $? -eq 2; } | grep '^demir_radio_sweep: .*nonexistent.yaml' >/dev/null")

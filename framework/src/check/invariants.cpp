@@ -267,7 +267,8 @@ class Checker {
   void leave_all(const std::string& robot) {
     const auto at = in_.find(robot);
     if (at == in_.end()) return;
-    leave(robot, at->second);
+    const std::string id = at->second;  // a copy: leave() erases the entry it lives in
+    leave(robot, id);
   }
 
   void end_all(const std::string& id, TaskRecord& task) {

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <unordered_map>
 
 namespace {
@@ -34,13 +33,25 @@ struct GeomTag {
   int index;
 };
 
+// ODE's global data lives as long as this library, and its per-thread collision scratch data
+// (a runner may step from a thread other than the one that created the world) as long as the
+// thread: each is released by a destructor, so nothing ODE allocated outlives its owner (the
+// sanitizer run's leak check holds the plugins to that).
+struct OdeLibrary {
+  OdeLibrary() { dInitODE2(0); }
+  ~OdeLibrary() { dCloseODE(); }
+};
+struct OdeThreadData {
+  OdeThreadData() : ready(dAllocateODEDataForThread(dAllocateMaskAll) != 0) {}
+  ~OdeThreadData() {
+    if (ready) dCleanupODEAllDataForThread();
+  }
+  bool ready;
+};
+
 void init_ode_once() {
-  static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
-  // ODE keeps collision scratch data per thread; a runner may step from a thread other than
-  // the one that created the world.
-  thread_local bool ready = false;
-  if (!ready) ready = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  static OdeLibrary library;
+  thread_local OdeThreadData thread;
 }
 
 class OdeWorld final : public demir::WorldModel {

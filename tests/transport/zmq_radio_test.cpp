@@ -123,6 +123,30 @@ TEST(ZmqRadio, ForeignSocketBytesAreCountedNotFatal) {
   EXPECT_EQ(t->receive("b").size(), 1u);
 }
 
+// A peer announcing a message longer than any the radio sends (a batch plus one frame at
+// max_payload) is dropped by libzmq before the hub buffers it: nothing of it reaches the
+// decoder, and the radio goes on. Without ZMQ_MAXMSGSIZE the hub would read it whole.
+TEST(ZmqRadio, AMessageOverTheSizeLimitIsNeverBuffered) {
+  demir::PluginLoader loader;
+  const int port = free_port();
+  Env env;
+  auto t = make(loader, "{endpoint: '" + hub_endpoint_of(port) + "', max_payload: 64}");
+  t->open({"a", "b"}, {"a", "b"}, env, 1);
+  zmq::context_t ctx;
+  zmq::socket_t rogue(ctx, zmq::socket_type::dealer);
+  rogue.set(zmq::sockopt::routing_id, "rogue");
+  rogue.set(zmq::sockopt::linger, 1000);
+  rogue.connect(hub_endpoint_of(port));
+  const std::string oversized(1 << 20, 'x');  // 1 MiB: the limit here is 64 KiB + 64 + headers
+  rogue.send(zmq::buffer(oversized), zmq::send_flags::none);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  while (std::chrono::steady_clock::now() < until && t->stats().malformed == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(t->stats().malformed, 0u) << "the hub read the oversized message";
+  t->send({"a", "b", "still fine"});
+  EXPECT_EQ(t->receive("b").size(), 1u);
+}
+
 TEST(ZmqRadio, GoodFramesBeforeDamageInOneMessageStillArrive) {
   // Frames travel back to back in one ZeroMQ message; damage loses only what cannot be delimited.
   demir::PluginLoader loader;

@@ -17,6 +17,7 @@
 #include <demir/comms/mailbox.hpp>
 #include <demir/comms/printable_id.hpp>
 #include <demir/comms/radio_model.hpp>
+#include <demir/config/limits.hpp>
 #include <demir/sdk/register.hpp>
 
 #include <spdlog/spdlog.h>
@@ -259,11 +260,16 @@ class ZmqRadio final : public demir::Transport {
     return true;
   }
 
-  static void tune(zmq::socket_t& s) {
+  void tune(zmq::socket_t& s) const {
     // Unbounded queues: the radio, not the socket, decides what is dropped (see settle()).
     s.set(zmq::sockopt::sndhwm, 0);
     s.set(zmq::sockopt::rcvhwm, 0);
     s.set(zmq::sockopt::linger, 0);
+    // No ZeroMQ message this radio sends is longer than a batch (flushed once it reaches
+    // kCoalesce) plus one frame at max_payload; libzmq drops a peer announcing more before
+    // buffering it, so a stranger on a tcp endpoint cannot make the hub hold gigabytes.
+    s.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kCoalesce + demir::comms::kFrameHeaderSize +
+                                                              2 * demir::limits::kMaxNameBytes + radio_.max_payload));
   }
 
   // The frames of `out` as a ZeroMQ message that owns their buffer, so the bytes are not copied

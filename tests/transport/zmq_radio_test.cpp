@@ -137,7 +137,7 @@ TEST(ZmqRadio, AMessageOverTheSizeLimitIsNeverBuffered) {
   rogue.set(zmq::sockopt::routing_id, "rogue");
   rogue.set(zmq::sockopt::linger, 1000);
   rogue.connect(hub_endpoint_of(port));
-  const std::string oversized(1 << 20, 'x');  // 1 MiB: the limit here is 64 KiB + 64 + headers
+  const std::string oversized(1 << 20, 'x');  // 1 MiB: the limit here is 64 KiB + two frames of 64 bytes and headers
   rogue.send(zmq::buffer(oversized), zmq::send_flags::none);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   while (std::chrono::steady_clock::now() < until && t->stats().malformed == 0)

@@ -266,10 +266,11 @@ class ZmqRadio final : public demir::Transport {
     s.set(zmq::sockopt::rcvhwm, 0);
     s.set(zmq::sockopt::linger, 0);
     // No ZeroMQ message this radio sends is longer than a batch (flushed once it reaches
-    // kCoalesce) plus one frame at max_payload; libzmq drops a peer announcing more before
-    // buffering it, so a stranger on a tcp endpoint cannot make the hub hold gigabytes.
-    s.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kCoalesce + demir::comms::kFrameHeaderSize +
-                                                              2 * demir::limits::kMaxNameBytes + radio_.max_payload));
+    // kCoalesce) plus the last delivery appended to it, two copies of a frame at max_payload
+    // when duplicated; libzmq drops a peer announcing more before buffering it, so a stranger
+    // on a tcp endpoint cannot make the hub hold gigabytes.
+    const std::size_t frame = demir::comms::kFrameHeaderSize + 2 * demir::limits::kMaxNameBytes + radio_.max_payload;
+    s.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kCoalesce + 2 * frame));
   }
 
   // The frames of `out` as a ZeroMQ message that owns their buffer, so the bytes are not copied

@@ -123,7 +123,7 @@ TEST(ZmqRadio, ForeignSocketBytesAreCountedNotFatal) {
   EXPECT_EQ(t->receive("b").size(), 1u);
 }
 
-// A peer announcing a message longer than any the radio sends (a batch plus one frame at
+// A peer announcing a message longer than any the radio sends (a batch plus its last delivery at
 // max_payload) is dropped by libzmq before the hub buffers it: nothing of it reaches the
 // decoder, and the radio goes on. Without ZMQ_MAXMSGSIZE the hub would read it whole.
 TEST(ZmqRadio, AMessageOverTheSizeLimitIsNeverBuffered) {

@@ -31,6 +31,16 @@ TEST(DistributedFailures, KillNineOfAnAgentLeavesTheMissionAchieved) {
   ASSERT_FALSE(w.endpoint.empty());
   std::vector<std::unique_ptr<Child>> agents;
   for (const char* r : {"r1", "r2", "r3", "r4"}) agents.push_back(w.agent(r));
+  // Once all four have joined and the run has begun (a slow, sanitized build may take longer
+  // than the pause below to start them).
+  const auto joined = [&] {
+    const std::string log = slurp(w.out / "world.log");
+    int n = 0;
+    for (auto at = log.find(" joined\n"); at != std::string::npos; at = log.find(" joined\n", at + 1)) ++n;
+    return n;
+  };
+  for (int i = 0; i < 300 && joined() < 4; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(joined(), 4) << slurp(w.out / "world.log");
   std::this_thread::sleep_for(std::chrono::milliseconds(900));  // ~60 s simulated after joining
   ASSERT_FALSE(agents[3]->wait(0)) << "r4's agent ended before it could be killed";
   ::kill(agents[3]->pid(), SIGKILL);

@@ -68,6 +68,7 @@ Agent::Agent(AgentSetup setup)
     std::sort(req.begin(), req.end());
     required_.emplace_back(std::move(req));
   }
+  cost_memo_.resize(type_of_.size());
   // Capability masks, when the mission names at most 64 capabilities (slots and task types).
   auto name = [&](const std::string& c) {
     if (caps_.bit.size() < 64) caps_.bit.try_emplace(c, static_cast<int>(caps_.bit.size()));
@@ -288,7 +289,6 @@ double Agent::cost_from(int t, const Pose2& from) const {
   const auto i = static_cast<std::size_t>(t);
   const CostFunction* f = cost_function_of_[i];
   if (!f) return kInf;
-  if (cost_memo_.empty()) cost_memo_.resize(type_of_.size());
   auto& m = cost_memo_[i];
   if (m.valid && m.view == view_.version() && m.from.position == from.position && m.from.heading == from.heading)
     return m.cost;

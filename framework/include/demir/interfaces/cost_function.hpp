@@ -24,7 +24,9 @@ class DEMIR_API CostFunction : public Plugin {
  public:
   static constexpr plugin::Kind kind = plugin::Kind::cost_function;
   ~CostFunction() override;
-  // Seconds, finite and >= 0; +infinity when this robot can never do the task.
+  // Seconds, finite and >= 0; +infinity when this robot can never do the task. A function of the
+  // query alone (the task, the robot, `from` and the objects' poses in `world`, not its clock):
+  // an agent asks again only when `from` or what it believes of the objects changed.
   [[nodiscard]] virtual double cost(const CostQuery& query) const = 0;
 };
 

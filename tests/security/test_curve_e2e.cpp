@@ -79,8 +79,11 @@ TEST(CurveEndToEnd, AnAgentWhoseKeyIsNotInTheSetCannotJoin) {
   ASSERT_NE(named, std::string::npos) << log;
   EXPECT_NE(log.substr(named, log.find('\n', named) - named).find("r4"), std::string::npos) << log;
   EXPECT_NE(log.find("CURVE handshake"), std::string::npos) << log;
-  // The refused agent never heard from the world: it gives up on its own (exit 1), no hang.
+  // The refused agent never heard from the world: it gives up on its own (exit 1), no hang, even
+  // when the refusal came before its Hello was sent (a send on a refused socket never returns).
   EXPECT_EQ(stranger->wait(20), 1) << slurp(w.out / "agent-r4.log");
+  EXPECT_NE(slurp(w.out / "agent-r4.log").find("the world at " + w.endpoint), std::string::npos)
+      << slurp(w.out / "agent-r4.log");
 }
 
 TEST(CurveEndToEnd, AValidKeyClaimingAnotherRobotIsRefusedAndCounted) {

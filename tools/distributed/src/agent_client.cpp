@@ -10,7 +10,9 @@
 #include <demir/protocol/codec.hpp>
 #include <demir/sim/agent_setup.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -74,7 +76,15 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
   AgentClientStats stats;
 
   LogLimiter log("demir agent " + me.id);
-  auto send = [&](const control::Frame& f) { dealer.send(zmq::buffer(encode(f)), zmq::send_flags::none); };
+  // A DEALER whose connection was refused (a CURVE key not in the set) has no pipe, and libzmq
+  // never reconnects it: an unbounded send would block forever (libzmq #2329).
+  dealer.set(zmq::sockopt::sndtimeo, static_cast<int>(std::min<long>(timeout.count(), INT_MAX)));
+  auto send_bytes = [&](const std::string& bytes) {
+    if (!dealer.send(zmq::buffer(bytes), zmq::send_flags::none))
+      throw std::runtime_error("could not send to the world at " + options.connect + " within " +
+                               std::to_string(options.timeout) + " s (not listening, or it refused our key)");
+  };
+  auto send = [&](const control::Frame& f) { send_bytes(encode(f)); };
   // The next well-formed frame from the world, or nullopt after `timeout` of silence.
   auto next = [&]() -> std::optional<control::Frame> {
     auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -186,7 +196,7 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
       send(too_big);
       continue;
     }
-    dealer.send(zmq::buffer(bytes), zmq::send_flags::none);
+    send_bytes(bytes);
   }
 }
 

@@ -51,7 +51,9 @@ struct Fixture {
 
   agent::Outbox first;  // what its first step said (with a policy: its first announce)
 
-  explicit Fixture(std::shared_ptr<TieBreakRule> rule = std::make_shared<Gpr>(), const std::string& policy = "") {
+  // `delivery_delay`: the transport's worst delay (0: instant delivery, auctions close in the quiet round).
+  explicit Fixture(std::shared_ptr<TieBreakRule> rule = std::make_shared<Gpr>(), const std::string& policy = "",
+                   double delivery_delay = 0.0) {
     for (auto [id, n] : {std::pair{"a", 2}, std::pair{"b", 3}, std::pair{"c", 1}, std::pair{"d", 1}}) {
       Task t;
       t.id = id;
@@ -77,6 +79,7 @@ struct Fixture {
     s.tie_break = std::move(rule);
     s.config.heartbeat_period = 1.0;
     s.config.failure_timeout = 5.0;
+    s.delivery_delay = delivery_delay;
     if (!policy.empty()) s.policy = selection::make_selection_policy(policy, Params());
     agent = std::make_unique<agent::Agent>(std::move(s));  // no policy: it only answers
     agent->step(0.0, 0.1, RobotState{}, first);

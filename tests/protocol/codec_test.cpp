@@ -45,6 +45,15 @@ TEST(Codec, EveryMessageTypeRoundTrips) {
   }
 }
 
+TEST(Codec, ABroadcastsNumberRoundTrips) {
+  Message m = make(Status{});
+  m.cast = 41;  // the failure detector counts a sender's broadcasts by it
+  const auto d = decode(encode(m));
+  ASSERT_TRUE(d) << d.error;
+  EXPECT_EQ(d.message->cast, 41u);
+  EXPECT_EQ(decode(encode(make(Bid{"t1", 3, "r2", 6.0, true}))).message->cast, 0u) << "a unicast has none";
+}
+
 TEST(Codec, EncodingIsDeterministic) {
   for (const auto& m : one_of_each()) EXPECT_EQ(encode(m), encode(m));
 }

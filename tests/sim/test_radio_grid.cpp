@@ -53,13 +53,11 @@ INSTANTIATE_TEST_SUITE_P(Warmup, RadioGrid,
                          ::testing::Combine(::testing::Values("warmup"), ::testing::Range(0, 4),
                                             ::testing::Values(5273064u, 1233367319u, 7u)),
                          name);
-// j301_1 (41 robots) only under delay: under 30 % loss about a quarter of its seeds still break
-// an invariant (a member presumes its live leader failed and stops a task already achieved;
-// docs/reliability.md, "Radio sweep", measures it over 60 seeds). Two seeds that happened to
-// pass proved nothing, so the loss corner waits for the failure detector that copes with loss.
+// j301_1 (41 robots, coalitions of up to 10) under delay and at the loss corner. Over 40 seeds
+// of the corner, 40 achieved with the invariants clean (docs/reliability.md, Radio sweep).
 INSTANTIATE_TEST_SUITE_P(J30, RadioGrid,
-                         ::testing::Combine(::testing::Values("j301_1"), ::testing::Values(1),
-                                            ::testing::Values(1u, 2u, 3u)),
+                         ::testing::Combine(::testing::Values("j301_1"), ::testing::Values(1, 3),
+                                            ::testing::Values(1u, 2u, 3u, 4u)),
                          name);
 
 }  // namespace

@@ -231,6 +231,37 @@ TEST(Invariants, AchievedTaskRestarted) {
              "final", 3);
 }
 
+// Over a lossy radio a second coalition may still be at a task when the first achieves it; it
+// stops when a status of the first reaches it. Within the duplicate window that is no loss.
+TEST(Invariants, ADuplicateCoalitionStoppingSoonAfterTheAchievementIsFine) {
+  Fixture f;
+  EXPECT_TRUE(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":0.5,"type":"task_started","task":"a","robots":["r4"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r1"]}
+{"t":1.5,"type":"task_stopped","task":"a","robots":["r4"],"reason":"duplicate execution: r1"}
+)").empty());
+}
+
+TEST(Invariants, ADuplicateCoalitionStoppingAfterTheWindowBreaksFinal) {
+  Fixture f;
+  expect_one(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":0.5,"type":"task_started","task":"a","robots":["r4"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r1"]}
+{"t":2.5,"type":"task_stopped","task":"a","robots":["r4"],"reason":"duplicate execution: r1"}
+)"),
+             "final", 4);
+}
+
+TEST(Invariants, TheAchieversStoppingAfterTheAchievementBreaksFinal) {
+  Fixture f;
+  expect_one(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":0.5,"type":"task_started","task":"a","robots":["r4"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r4"]}
+{"t":1.2,"type":"task_stopped","task":"a","robots":["r4"],"reason":"member lost"}
+)"),
+             "final", 4);
+}
+
 TEST(Invariants, MalformedLinesAreReportedNotThrown) {
   Fixture f;
   const auto v = f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}

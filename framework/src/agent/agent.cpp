@@ -49,6 +49,7 @@ Agent::Agent(AgentSetup setup)
       costs_(std::make_unique<Costs>(*this)),
       view_(setup_.mission->scenario, setup_.spatial),
       beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_, setup_.team_index),
+      detector_(beliefs_.robot_count(), setup_.config.failure_timeout, keepalive_period(), setup_.delivery_delay),
       rng_(seed_of(setup_.seed, setup_.spec.id)) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
@@ -102,7 +103,10 @@ void Agent::send(const std::string& to, protocol::Body body, Outbox& out) {
   m.seq = ++seq_;
   m.time = now_;
   m.body = std::move(body);
-  if (to.empty()) last_broadcast_ = now_;
+  if (to.empty()) {
+    m.cast = ++cast_;
+    last_broadcast_ = now_;
+  }
   out.messages.push_back({to, std::move(m)});
 }
 
@@ -203,6 +207,7 @@ void Agent::receive(double now, const std::vector<protocol::Message>& inbox, Out
 
 void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
   now_ = now;
+  beliefs_.snapshot().now = now;  // what the messages set is dated (Beliefs::coalition_time)
   view_.set_now(now);
   rank_announces(inbox);
   for (const auto& d : inbox) {
@@ -217,6 +222,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
     auto& n = beliefs_.news(r);
     n.last_heard = std::max(n.last_heard, now);
+    detector_.heard(r, m.cast, n.presumed_failed);
     if (n.presumed_failed) {
       // It speaks again: the presumption was wrong (a partition or a long silence).
       n.presumed_failed = false;
@@ -249,7 +255,7 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
   std::visit(
       [&](const auto& b) {
         using T = std::decay_t<decltype(b)>;
-        if constexpr (std::is_same_v<T, Announce>) on_announce(from, b, ids, out);
+        if constexpr (std::is_same_v<T, Announce>) on_announce(from, m.time, b, ids, out);
         else if constexpr (std::is_same_v<T, Bid>) b.auction == 0 ? on_join_request(from, b, out) : on_bid(from, b, out);
         else if constexpr (std::is_same_v<T, Award>) on_award(from, b, ids, out);
         else if constexpr (std::is_same_v<T, Reply>) on_reply(from, b, out);
@@ -277,10 +283,17 @@ double Agent::round_trip() const { return protocol::round_trip(setup_.delivery_d
 
 // agent.auction_deadline when set; else, over a radio that delays, long enough for the announce
 // to reach every bidder and its bid to come back; else 0 (the quiet round closes it: with
-// instant delivery every bid is in by then).
+// instant delivery every bid is in by then). Over a radio that also loses, an announce and its
+// bid both arrive with (1 - loss)^2; the announce is repeated every heartbeat (repeat_announces),
+// and the window leaves room for as many repeats as bring 99 % of the bids in.
 double Agent::auction_window() const {
   if (setup_.config.auction_deadline > 0) return setup_.config.auction_deadline;
-  return round_trip();
+  const double rt = round_trip();
+  if (rt <= 0) return 0.0;
+  const double miss = 1.0 - std::pow(1.0 - detector_.team_loss(), 2.0);
+  if (miss <= 0) return rt;
+  const double repeats = std::ceil(std::log(0.01) / std::log(std::min(miss, 0.99))) - 1.0;
+  return rt + setup_.config.heartbeat_period * std::clamp(repeats, 0.0, 10.0);
 }
 
 // ---- costs and slots -------------------------------------------------------------------

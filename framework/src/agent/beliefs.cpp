@@ -26,6 +26,7 @@ Beliefs::Beliefs(const Mission& mission, const Team& team, const std::string& se
   snap_.costs = &costs;
   snap_.tasks.resize(mission.size());
   saved_.resize(mission.size());
+  coalition_at_.resize(mission.size(), 0.0);
   for (std::size_t i = 0; i < mission.size(); ++i) snap_.tasks[i].reqno = mission.tasks()[i].reqno();
   for (const auto& r : team.robots) {
     selection::RobotBelief b;
@@ -72,6 +73,7 @@ void Beliefs::mark_in_execution(int t, const std::vector<int>& members, double c
   b.precinfo.state = TaskState::in_execution;
   b.precinfo.execution_cost = cost;
   b.precinfo.estimated_achievement_time = eta;
+  coalition_at_[static_cast<std::size_t>(t)] = snap_.now;
   b.coalition.clear();
   for (const int r : members) {
     if (!alive(r)) continue;
@@ -89,6 +91,15 @@ void Beliefs::mark_open(int t) {
     if (snap_.robots[static_cast<std::size_t>(r)].task == t) snap_.robots[static_cast<std::size_t>(r)].task = -1;
   b.precinfo = PrecInfo{};
   b.coalition.clear();
+}
+
+void Beliefs::mark_left(int robot, int t) {
+  auto& c = task(t).coalition;
+  const auto it = std::find(c.begin(), c.end(), robot);
+  if (it == c.end()) return;
+  c.erase(it);
+  if (snap_.robots[static_cast<std::size_t>(robot)].task == t) snap_.robots[static_cast<std::size_t>(robot)].task = -1;
+  if (c.empty()) mark_open(t);
 }
 
 void Beliefs::mark_alive(int robot) {

@@ -16,11 +16,18 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 }
 // Same-task conflicts: an auction that re-recruits for a coalition that exists beats a fresh
 // one; then the lower cost; then the lower auctioneer id.
-bool better(bool a_has_members, double a_cost, const std::string& a_id, bool b_has_members, double b_cost,
-            const std::string& b_id) {
-  if (a_has_members != b_has_members) return a_has_members;
-  if (a_cost != b_cost) return a_cost < b_cost;
-  return a_id < b_id;
+struct Rank {
+  bool re_recruit;
+  double cost;
+  const std::string& auctioneer;
+};
+Rank rank(const protocol::Announce& a, const std::string& auctioneer) {
+  return {!a.members.empty(), a.cost, auctioneer};
+}
+bool better(const Rank& a, const Rank& b) {
+  if (a.re_recruit != b.re_recruit) return a.re_recruit;
+  if (a.cost != b.cost) return a.cost < b.cost;
+  return a.auctioneer < b.auctioneer;
 }
 }  // namespace
 
@@ -77,19 +84,7 @@ void Agent::close_auction(std::uint64_t aid, Outbox& out) {
     auctions_.erase(aid);
     return;
   }
-  // Ranked candidates: alive bidders and self (when not already a kept member), by cost then id.
-  std::vector<std::pair<double, std::string>> ranked;
-  for (const auto& [bidder, b] : a.bids) {
-    const int r = beliefs_.robot_index(bidder);
-    if (r >= 0 && beliefs_.alive(r) && !contains(a.keep, bidder) && std::isfinite(b.cost))
-      ranked.emplace_back(b.cost, bidder);
-  }
-  if (!contains(a.keep, id()) && !cur_ && std::isfinite(a.own_cost) && suitable(beliefs_.snapshot().self, a.task))
-    ranked.emplace_back(a.own_cost, id());
-  std::sort(ranked.begin(), ranked.end());
-  std::vector<std::string> order;
-  for (const auto& [c, r] : ranked) order.push_back(r);
-  const auto chosen = fill(a.task, a.keep, order);
+  const auto chosen = fill(a.task, a.keep, candidates(a));
   if (!chosen) {
     cancel_auction(aid, "could not fill slots", out);
     return;
@@ -104,6 +99,32 @@ void Agent::close_auction(std::uint64_t aid, Outbox& out) {
     commit(a.task, id(), aid, a.members, a.own_cost, false);
   }
   award(a, out);
+}
+
+// Alive bidders and self (when not already a kept member), by cost then id.
+std::vector<std::string> Agent::candidates(const OwnAuction& a) const {
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [bidder, b] : a.bids) {
+    const int r = beliefs_.robot_index(bidder);
+    if (r >= 0 && beliefs_.alive(r) && !contains(a.keep, bidder) && std::isfinite(b.cost))
+      ranked.emplace_back(b.cost, bidder);
+  }
+  if (!contains(a.keep, id()) && !cur_ && std::isfinite(a.own_cost) && suitable(beliefs_.snapshot().self, a.task))
+    ranked.emplace_back(a.own_cost, id());
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> order;
+  for (const auto& [c, r] : ranked) order.push_back(r);
+  return order;
+}
+
+// An open auction still short of bids says so again (once a heartbeat): a robot that missed the
+// announce bids now, one whose bid was lost bids again. Over a radio that loses a third of its
+// messages, an announce and its bid both arrive for half the robots; a coalition of ten, heard
+// once, would almost never fill (docs/allocation.md, Lost messages).
+void Agent::repeat_announces(Outbox& out) {
+  for (const auto& [aid, a] : auctions_)
+    if (!a.awarding && a.deadline > now_ && !fill(a.task, a.keep, candidates(a)))
+      send("", protocol::Announce{task(a.task).id, a.id, a.reqno, a.own_cost, a.keep, a.deadline}, out);
 }
 
 void Agent::award(OwnAuction& a, Outbox& out) {
@@ -127,7 +148,8 @@ void Agent::formed(std::uint64_t aid, Outbox& out) {
   maybe_start(out);
 }
 
-void Agent::on_announce(const std::string& from, const protocol::Announce& a, const MessageIds& ids, Outbox& out) {
+void Agent::on_announce(const std::string& from, double sent, const protocol::Announce& a, const MessageIds& ids,
+                        Outbox& out) {
   const int t = ids.task;
   if (t < 0) return;
   if (beliefs_.achieved(t)) {
@@ -136,6 +158,7 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
     return;
   }
   auto& h = heard_[{from, a.auction}];
+  const bool again = h.bid;  // a repeat of an announce it bid in: its bid may have been lost
   h.announce = a;
   h.task = t;
   h.auctioneer = from;
@@ -150,8 +173,9 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
   }
   // Our leader auctions the task without us: it presumed us failed (we were silent too long) and
   // regathers, or its coalition ended and its Cancel or Stop did not reach us. Either way this
-  // robot is out of it.
-  if (auto* c = commitment(t); c && c->leader == from) {
+  // robot is out of it. Not if it announced before we committed: over a slow radio, the fresh
+  // auction it withdrew when it joined the coalition it now leads arrives after the Award.
+  if (auto* c = commitment(t); c && c->leader == from && sent >= c->since) {
     drop_commitments([&](const Commitment& m) { return &m == c; });
     dirty_ = true;
   }
@@ -166,7 +190,7 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
   for (auto it = auctions_.begin(); it != auctions_.end(); ++it) {
     auto& mine = it->second;
     if (mine.task != t || mine.awarding) continue;
-    if (better(!a.members.empty(), a.cost, from, !mine.keep.empty(), mine.own_cost, id())) {
+    if (better(rank(a, from), {!mine.keep.empty(), mine.own_cost, id()})) {
       withdraw_auction(it->first, "same-task conflict: " + from + " bids lower", out);
       break;
     }
@@ -179,7 +203,7 @@ void Agent::on_announce(const std::string& from, const protocol::Announce& a, co
   // the best goes on, so a bid in any other would be wasted; bid in the best one heard.
   if (const auto b = round_best_.find(a.task); b != round_best_.end() && b->second != std::pair{from, a.auction})
     return;
-  maybe_bid(from, h, out);
+  maybe_bid(from, h, out, again);
 }
 
 void Agent::rank_announces(const Inbox& inbox) {
@@ -194,7 +218,7 @@ void Agent::rank_announces(const Inbox& inbox) {
     auto [it, fresh] = best.try_emplace(a->task, m);
     if (fresh) continue;
     const auto& b = std::get<protocol::Announce>(it->second->body);
-    if (better(!a->members.empty(), a->cost, m->sender, !b.members.empty(), b.cost, it->second->sender)) it->second = m;
+    if (better(rank(*a, m->sender), rank(b, it->second->sender))) it->second = m;
   }
   if (best.size() == announces) return;  // one announce per task: nothing to choose (the common case)
   for (const auto& [task, m] : best)
@@ -205,23 +229,22 @@ void Agent::bid_in_best(int t, Outbox& out) {
   HeardAuction* best = nullptr;
   for (auto& [key, h] : heard_)
     if (h.task == t &&
-        (!best || better(!h.announce.members.empty(), h.announce.cost, key.first, !best->announce.members.empty(),
-                         best->announce.cost, best->auctioneer)))
+        (!best || better(rank(h.announce, key.first), rank(best->announce, best->auctioneer))))
       best = &h;
   if (best) maybe_bid(best->auctioneer, *best, out);
 }
 
-void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out) {
+void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out, bool again) {
   const int t = h.task;
-  if (h.bid || t < 0 || beliefs_.achieved(t) || contains(h.announce.members, id())) return;
+  if ((h.bid && !again) || t < 0 || beliefs_.achieved(t) || contains(h.announce.members, id())) return;
   if (!suitable(beliefs_.snapshot().self, t) || !beliefs_.predecessors_achieved(t)) return;
   if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
   if (cur_ && cur_->task == t) return;
   if (cur_ && cur_->members.size() > 1) return;  // leaving a coalition would stall it
   const double c = my_cost(t);
   if (!std::isfinite(c)) return;
+  if (!h.bid) emit({.type = "bid", .task = h.announce.task, .robots = {id()}, .cost = c, .auctioneer = auctioneer}, out);
   h.bid = true;
-  emit({.type = "bid", .task = h.announce.task, .robots = {id()}, .cost = c, .auctioneer = auctioneer}, out);
   send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value()}, out);
 }
 
@@ -288,7 +311,7 @@ void Agent::forget_outranked(const std::string& auctioneer, std::uint64_t auctio
   std::erase_if(heard_, [&](const auto& kv) {
     const auto& h = kv.second.announce;
     return kv.first != it->first && kv.second.task == task && h.members.empty() &&
-           better(!w.members.empty(), w.cost, auctioneer, false, h.cost, kv.first.first);
+           better(rank(w, auctioneer), rank(h, kv.first.first));
   });
 }
 
@@ -336,6 +359,10 @@ void Agent::resolve_awards(Outbox& out) {
   std::erase_if(pending, [](const auto& p) { return p.first.empty(); });
   auto reply = [&](const std::string& to, const protocol::Award& a, bool ok, const std::string& why) {
     if (!ok) declined_[{to, a.auction}] = now_;
+    // Declined as the coalition's leader: members that accepted wait on us. If the auctioneer's
+    // Cancel misses one, its Ready comes here, and is answered with a Stop (on_ready).
+    if (!ok && leader_of(to, a.members) == id())
+      if (const int t = beliefs_.task_index(a.task); t >= 0) led_.insert(t);
     send(to, protocol::Reply{a.task, a.auction, to, ok, why}, out);
   };
   // An Award of an auction this robot declined: it was replaced there, so it declines again.
@@ -403,6 +430,7 @@ void Agent::commit(int t, const std::string& auctioneer, std::uint64_t auction, 
   c.task = t;
   c.auctioneer = auctioneer;
   c.auction = auction;
+  c.since = now_;
   c.leader = leader_of(auctioneer, members);
   if (c.leader == id()) led_.insert(t);
   c.members = std::move(members);
@@ -610,6 +638,10 @@ template <class Which>
 void Agent::drop_commitments(Which which) {
   for (auto* slot : {&cur_, &next_})
     if (*slot && which(**slot)) {
+      // Done with that auction: a copy of its Award still in flight (a retransmission, a
+      // duplicate) is declined, not taken for a new one (a robot that lost a duplicate-execution
+      // conflict took the task up again at each copy and went on after it was achieved).
+      if ((*slot)->auctioneer != id()) declined_[{(*slot)->auctioneer, (*slot)->auction}] = now_;
       if (slot == &cur_) beliefs_.set_commitment(beliefs_.snapshot().self, -1);
       slot->reset();
     }

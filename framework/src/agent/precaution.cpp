@@ -37,13 +37,7 @@ void Agent::note_commitment() {
 void Agent::heartbeat(Outbox& out) {
   next_heartbeat_ = now_ + setup_.config.heartbeat_period;
   note_commitment();
-  // Over a radio that delays (a real one, which also loses), every heartbeat: a third of the
-  // timeout leaves room for two lost keepalives only, and at 30 % loss that presumes a live
-  // robot failed every few minutes per pair (docs/allocation.md, Timing).
-  const double keepalive = setup_.delivery_delay > 0
-                               ? setup_.config.heartbeat_period
-                               : std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
-  if (periodic_status_ || status_due_ || now_ - last_broadcast_ >= keepalive - 1e-9) {
+  if (status_due_ || now_ - last_broadcast_ >= keepalive_period() - 1e-9) {
     status_due_ = false;
     protocol::Status s = own_status();
     // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).
@@ -66,6 +60,7 @@ void Agent::heartbeat(Outbox& out) {
     dirty_ = true;
   std::erase_if(declined_, [&](const auto& kv) { return now_ - kv.second > setup_.config.failure_timeout; });
 
+  forget_abandoned();
   // Retransmissions: awards not yet answered, and Ready not yet followed by Start. Receivers
   // treat repeats idempotently, so a lost message costs one heartbeat period.
   for (auto& [aid, a] : auctions_) {
@@ -75,6 +70,7 @@ void Agent::heartbeat(Outbox& out) {
       if (const auto b = a.bids.find(m); b != a.bids.end()) cost = std::max(cost, b->second.cost);
     send("", protocol::Award{task(a.task).id, aid, a.members, cost, a.reqno}, out);
   }
+  repeat_announces(out);
   if (cur_ && !cur_->started && cur_->in_place && cur_->leader != id())
     send(cur_->leader, protocol::Ready{task(cur_->task).id, cur_->leader}, out);
   // A member whose share is done waits for the leader's Achieved: it says so again.
@@ -84,6 +80,36 @@ void Agent::heartbeat(Outbox& out) {
   if (cur_ && cur_->leader == id() && static_cast<int>(cur_->members.size()) < beliefs_.task(cur_->task).reqno) {
     const auto r = retry_after_.find(cur_->task);
     if (r == retry_after_.end() || now_ >= r->second) recruit("understaffed", out);
+  }
+}
+
+// Over a radio that delays (a real one, which also loses), every heartbeat: the failure
+// detector's estimate of the loss needs the samples, and a third of the timeout would leave room
+// for two lost keepalives only (docs/allocation.md, Timing).
+double Agent::keepalive_period() const {
+  if (setup_.config.periodic_statuses || setup_.delivery_delay > 0) return setup_.config.heartbeat_period;
+  return std::max(setup_.config.heartbeat_period, setup_.config.failure_timeout / 3.0);
+}
+
+// A coalition believed to execute a task whose members all say, in statuses sent a round trip
+// after that belief was formed, that they are elsewhere: its end never reached us (a Cancel or
+// Stop lost, or one it never sent). Without this, a lost Cancel of an award left the task
+// "in execution" here for good, and a task only this robot's kind can do was never auctioned
+// again (a 30 %-loss j301_1 run stalled at 29 of 30 tasks).
+void Agent::forget_abandoned() {
+  const auto& snap = beliefs_.snapshot();
+  for (std::size_t i = 0; i < snap.tasks.size(); ++i) {
+    const int t = static_cast<int>(i);
+    const auto& b = snap.tasks[i];
+    if (b.state() != TaskState::in_execution || commitment(t)) continue;
+    const double after = beliefs_.coalition_time(t) + round_trip();
+    std::vector<int> left;
+    // Ourselves too: we hold no commitment to it (a status of another member named us first).
+    for (const int r : b.coalition)
+      if (r == snap.self || (beliefs_.news(r).status_time > after && snap.robots[static_cast<std::size_t>(r)].task != t))
+        left.push_back(r);
+    for (const int r : left) beliefs_.mark_left(r, t);
+    if (!left.empty()) dirty_ = true;
   }
 }
 
@@ -103,15 +129,15 @@ protocol::Status Agent::own_status() const {
 
 void Agent::check_timeouts(Outbox& out) {
   // Heard times only grow, so nobody can time out before the earliest one found last time plus
-  // the timeout: until then the scan (every robot, every tick, by every robot) is skipped.
-  if (now_ - silent_since_ <= setup_.config.failure_timeout) return;
+  // the shortest timeout: until then the scan (every robot, every tick, by every robot) is skipped.
+  if (now_ - silent_since_ <= detector_.min_timeout()) return;
   const auto& robots = beliefs_.snapshot().robots;
   silent_since_ = now_;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int r = static_cast<int>(i);
     if (r == beliefs_.snapshot().self || !robots[i].alive) continue;
     auto& n = beliefs_.news(r);
-    if (now_ - n.last_heard <= setup_.config.failure_timeout) {
+    if (now_ - n.last_heard <= detector_.timeout(r)) {
       silent_since_ = std::min(silent_since_, n.last_heard);
       continue;
     }
@@ -201,10 +227,15 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   // A member that said it was in place with us now says it is elsewhere, or in a coalition of
   // our task without us: it left (it presumed us failed, or what ended its part reached it and
   // not us). Its status was sent after its Ready (one sender's order is kept), so it is not
-  // stale. Without it the coalition is short: regather, as for a lost member.
-  if (cur_ && cur_->leader == id() && cur_->ready.count(from) && contains(cur_->members, from) &&
-      !(t == cur_->task && member(beliefs_.snapshot().self)))
-    lost_member(from, out);
+  // stale. Or a member says it is idle a round trip after the coalition formed here: it dropped
+  // out before it was ever ready (an idle robot holds no later commitment either). Without it the
+  // coalition is short: regather, as for a lost member.
+  if (cur_ && cur_->leader == id() && contains(cur_->members, from) && !(t == cur_->task && member(beliefs_.snapshot().self))) {
+    const int task_of_cur = cur_->task;
+    const bool awarding = std::any_of(auctions_.begin(), auctions_.end(),
+                                      [&](const auto& kv) { return kv.second.task == task_of_cur && kv.second.awarding; });
+    if (cur_->ready.count(from) || (t < 0 && !awarding && sent > cur_->since + round_trip())) lost_member(from, out);
+  }
   if (t < 0 || beliefs_.achieved(t) || ids.info < 0) return;
   const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];
   // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.

@@ -120,6 +120,7 @@ class Checker {
       task.reqno = static_cast<int>(e["reqno"].get<long>());
       return;
     }
+    if (task.achieved_line > 0 && type != "task_started" && type != "task_achieved" && leaving(task, robots)) return;
     if (task.achieved_line > 0) {
       fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
       if (type != "task_started") return;
@@ -129,6 +130,10 @@ class Checker {
       if (task.achieved_line == 0) {
         task.achieved_line = line;
         credit(id, task, robots);
+        // A second coalition still at it (a duplicate not yet resolved) learns of it later.
+        for (const auto& c : task.coalitions)
+          for (const auto& r : c.members)
+            if (std::find(robots.begin(), robots.end(), r) == robots.end()) task.duplicate_members[r] = now_;
       }
       end_all(id, task);
       return;
@@ -171,7 +176,22 @@ class Checker {
     std::vector<Coalition> coalitions;
     std::optional<double> overlap_since;
     bool overlap_reported{false};
+    // Members of another coalition executing it when it was achieved → that time: their stop
+    // (a duplicate execution resolved, by a status older than the Achieved) is not a loss of the
+    // achievement, if it comes within the duplicate window.
+    std::map<std::string, double> duplicate_members;
   };
+
+  // A stop or failure after the achievement by members of a duplicate coalition, in time.
+  bool leaving(TaskRecord& task, const std::vector<std::string>& robots) {
+    if (robots.empty()) return false;
+    for (const auto& r : robots) {
+      const auto d = task.duplicate_members.find(r);
+      if (d == task.duplicate_members.end() || now_ - d->second > options_.duplicate_window) return false;
+    }
+    for (const auto& r : robots) task.duplicate_members.erase(r);
+    return true;
+  }
 
   void fail(const std::string& invariant, const std::string& message) {
     violations_.push_back({line_, invariant, message});

@@ -210,6 +210,7 @@ std::string encode(const Message& message) {
   w.set_sender(message.sender);
   w.set_seq(message.seq);
   w.set_time(message.time);
+  w.set_cast(message.cast);
   to_wire(message.body, w);
   // Sized once, written in place; deterministic so that the same run gives the same bytes
   // (byte counts in summary.json).
@@ -271,7 +272,7 @@ Decoded decode(std::string_view bytes) {
   }
   auto b = from_wire(w, d.error);
   if (!b) return d;
-  d.message = Message{w.protocol_version(), w.sender(), w.seq(), w.time(), std::move(*b)};
+  d.message = Message{w.protocol_version(), w.sender(), w.seq(), w.time(), std::move(*b), w.cast()};
   return d;
 }
 

@@ -18,6 +18,7 @@
 #include <demir/agent/beliefs.hpp>
 #include <demir/agent/event.hpp>
 #include <demir/agent/executor.hpp>
+#include <demir/agent/failure_detector.hpp>
 #include <demir/agent/message_ids.hpp>
 #include <demir/config/run_config.hpp>
 #include <demir/interfaces/cost_function.hpp>
@@ -108,6 +109,7 @@ class DEMIR_API Agent {
     bool ready_sent{false};
     bool done_sent{false};   // this member's share is done and the leader was told
     double started_at{0.0};
+    double since{0.0};  // s, when this robot committed
     std::set<std::string> ready;  // leader: members in place
     std::set<std::string> done;   // leader: members whose share of the started task is done
     std::unique_ptr<Executor> exec;
@@ -136,7 +138,7 @@ class DEMIR_API Agent {
   void send(const std::string& to, protocol::Body body, Outbox& out);
   void emit(Event e, Outbox& out);
   void handle(const protocol::Message& m, const MessageIds& ids, Outbox& out);
-  void on_announce(const std::string& from, const protocol::Announce& a, const MessageIds& ids, Outbox& out);
+  void on_announce(const std::string& from, double sent, const protocol::Announce& a, const MessageIds& ids, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
   void on_award(const std::string& from, const protocol::Award& a, const MessageIds& ids, Outbox& out);
@@ -162,7 +164,10 @@ class DEMIR_API Agent {
   void withdraw_auction(std::uint64_t id, const std::string& reason, Outbox& out);
   void award(OwnAuction& a, Outbox& out);
   void formed(std::uint64_t id, Outbox& out);
-  void maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out);
+  // `again`: the auctioneer repeated its announce, so a bid already sent is sent once more.
+  void maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& out, bool again = false);
+  [[nodiscard]] std::vector<std::string> candidates(const OwnAuction& a) const;  // ranked for fill()
+  void repeat_announces(Outbox& out);
   void bid_in_best(int task, Outbox& out);  // the best open heard auction for the task
   void forget_outranked(const std::string& auctioneer, std::uint64_t auction);
   void rank_announces(const Inbox& inbox);  // fills round_best_
@@ -179,6 +184,8 @@ class DEMIR_API Agent {
 
   // precaution
   void heartbeat(Outbox& out);
+  [[nodiscard]] double keepalive_period() const;  // s between broadcasts at the most
+  void forget_abandoned();
   // Where this robot is and what it holds now: a Status without the achieved list.
   [[nodiscard]] protocol::Status own_status() const;
   void check_timeouts(Outbox& out);
@@ -223,6 +230,8 @@ class DEMIR_API Agent {
   double dt_{0.0};  // the last step's
   RobotState state_;
   std::uint64_t seq_{0};
+  std::uint64_t cast_{0};  // broadcasts sent (Message::cast)
+  FailureDetector detector_;
   double next_heartbeat_{0.0};
   double silent_since_{-1e300};  // the earliest last-heard time of a robot alive at the last scan
   bool dirty_{true};  // beliefs changed since the last decision
@@ -230,9 +239,10 @@ class DEMIR_API Agent {
   std::map<std::uint64_t, OwnAuction> auctions_;
   std::map<std::pair<std::string, std::uint64_t>, HeardAuction> heard_;
   std::vector<std::pair<std::string, protocol::Award>> pending_awards_;
-  // Auctions whose Award this robot declined, (auctioneer, auction) → when it last did: their
-  // auctioneers have replaced it and never take it back, so a retransmission of the Award sent
-  // before the decline arrived is declined again (docs/protocol.md, Findings 1). Kept for
+  // Auctions whose Award this robot declined or whose commitment it dropped, (auctioneer,
+  // auction) → when it last did: their auctioneers have replaced it and never take it back, so a
+  // retransmission of the Award sent before the decline arrived is declined again
+  // (docs/protocol.md, Findings 1). Kept for
   // failure_timeout after the last decline, longer than a retransmission can be in flight.
   std::map<std::pair<std::string, std::uint64_t>, double> declined_;
   std::map<int, double> retry_after_;  // task → earliest time to auction it again
@@ -279,7 +289,7 @@ class DEMIR_API Agent {
   // the coalition it announced, even when the auctioneer is not a member (issue 4).
   std::map<int, std::pair<std::string, std::uint64_t>> award_of_;
   std::map<int, double> join_asked_;  // task → earliest time to send it another join request
-  // Tasks this robot auctioned or led a coalition of: a Ready for one it no longer leads is
+  // Tasks this robot auctioned, led a coalition of, or declined to lead: a Ready for one it no longer leads is
   // from a member left behind (its Cancel or Stop was lost), answered with a Stop.
   std::set<int> led_;
   // Own auctions withdrawn after a same-task conflict: a late bid in one gets a Cancel back

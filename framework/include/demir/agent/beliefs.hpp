@@ -65,6 +65,10 @@ class Beliefs {
   void mark_in_execution(int task, const std::vector<int>& members, double cost, double eta);  // robot indices
   // Nobody executes it any more; ignored once achieved.
   void mark_open(int task);
+  // When its coalition was last set (snapshot().now then), and one member out of it (its own
+  // statuses say it is elsewhere); a coalition left empty is open again.
+  [[nodiscard]] double coalition_time(int task) const { return coalition_at_[static_cast<std::size_t>(task)]; }
+  void mark_left(int robot, int task);
   void set_commitment(int robot, int task) { snap_.robots[static_cast<std::size_t>(robot)].task = task; }
   // Presumed or known failed: out of every coalition; tasks left without members are open again.
   // Returns the tasks that lost it.
@@ -106,6 +110,7 @@ class Beliefs {
   std::vector<Peer> peers_;  // by robot index
   std::vector<int> achieved_order_;
   std::vector<SavedExecution> saved_;  // by task index
+  std::vector<double> coalition_at_;   // by task index
 };
 
 }  // namespace demir::agent

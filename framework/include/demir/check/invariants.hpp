@@ -7,6 +7,7 @@
 //   duplicate     no task is executed by two coalitions at once for longer than a window
 //   completion    when the run reports `achieved`, every task was achieved (and vice versa)
 //   final         nothing achieved is lost: no start, stop, failure or second achievement after it
+//                 (but a duplicate coalition still executing then may stop within the duplicate window)
 //   credited      task_achieved never names a robot that failed before it (beyond the grace)
 //   short         a coalition whose member failed, left unable to fill its slots, stops (or is
 //                 restaffed) within the detection window, and is never achieved in that state

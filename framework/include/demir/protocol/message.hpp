@@ -128,6 +128,9 @@ struct Message {
   std::uint64_t seq{0};  // per sender, from 1; (sender, seq) identifies the message
   double time{0.0};      // s, simulated
   Body body;
+  // Broadcasts only: per sender, from 1, counting its broadcasts alone, so that a receiver
+  // (who never sees the unicasts to others) can tell from the gaps how many it lost. 0 = unicast.
+  std::uint64_t cast{0};
   bool operator==(const Message&) const = default;
 };
 

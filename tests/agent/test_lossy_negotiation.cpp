@@ -1,0 +1,88 @@
+// The agent over a radio that delays and loses (issue 14, item 2): a live robot is not presumed
+// failed for a run of lost keepalives the measured loss makes likely, and is once it is silent
+// past the detector's bound; an auction short of bids repeats its announce each heartbeat, and a
+// bidder answers a repeat with its bid again.
+#include "negotiator_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace demir::test {
+namespace {
+
+constexpr double kDelay = 1.5;  // latency 1 s + jitter 0.5 s
+
+bool presumed(const agent::Outbox& out, const std::string& robot) {
+  for (const auto& e : out.events)
+    if (e.type == "robot_presumed_failed" && e.robots == std::vector<std::string>{robot}) return true;
+  return false;
+}
+
+// r1, r2 and r4 broadcast a keepalive every second until `r1_silent_from`, three in ten lost
+// (r1 stays silent after that); r3 steps every 0.5 s until `until`. When r3 presumed r1 failed
+// (or -1).
+double presumption_time(double loss_in_ten, double r1_silent_from, double until) {
+  Fixture f({}, "", kDelay);
+  std::uint64_t cast = 0;
+  for (double t = 0.5; t <= until; t += 0.5) {
+    if (std::fmod(t, 1.0) == 0.0) {
+      ++cast;
+      std::vector<Message> inbox;
+      if (static_cast<double>(cast % 10) >= loss_in_ten)
+        for (const char* r : {"r1", "r2", "r4"})
+          if (std::string(r) != "r1" || t < r1_silent_from) inbox.push_back(Message{kProtocolVersion, r, ++f.seq, t, Status{}, cast});
+      f.deliver(inbox, t);
+    }
+    agent::Outbox out;
+    f.agent->step(t, 0.5, RobotState{}, out);
+    if (presumed(out, "r1")) return t;
+  }
+  return -1;
+}
+
+TEST(LossyRadio, ALiveRobotIsNotPresumedFailedForARunOfLostKeepalivesTheLossMakesLikely) {
+  // Loss-free: silence past failure_timeout (5 s) after the last keepalive, at 59 s, is a failure.
+  const double clean = presumption_time(0, 60, 90);
+  EXPECT_GT(clean, 64.0);
+  EXPECT_LE(clean, 65.0);
+  // 30 % loss: 8 s of silence (0.3^8 = 7e-5 per pair and period) is not; 20 s (the cap) is.
+  const double lossy = presumption_time(3, 60, 90);
+  EXPECT_GT(lossy, 67.0) << "presumed failed after " << lossy - 59 << " s of silence";
+  EXPECT_NE(lossy, -1.0) << "never presumed failed: a crash must still be noticed";
+  EXPECT_LE(lossy, 59.0 + agent::FailureDetector::kMaxTimeoutFactor * 5.0 + 0.5);
+}
+
+TEST(LossyRadio, AnAuctionShortOfBidsRepeatsItsAnnounceEachHeartbeatUntilItCanFill) {
+  Fixture f(std::make_shared<Gpr>(), "greedy", kDelay);
+  const auto opened = sent<Announce>(f.first);
+  ASSERT_EQ(opened.size(), 1u);
+  const Announce a = opened[0].second;
+  ASSERT_EQ(a.task, "a") << "the cheapest task: it needs two robots";
+  ASSERT_GT(a.deadline, 2.0) << "an auction window over a slow radio";
+  agent::Outbox beat;
+  f.agent->step(1.0, 0.1, RobotState{}, beat);
+  const auto again = sent<Announce>(beat);
+  ASSERT_EQ(again.size(), 1u) << "short of a bid at the heartbeat: it says so again";
+  EXPECT_EQ(again[0].first, "");
+  EXPECT_EQ(again[0].second, a) << "the same auction, the same deadline";
+  // A bid fills it: the next heartbeat says nothing more of it.
+  f.deliver({f.msg("r1", Bid{"a", a.auction, "r3", 6.0, false})}, 1.5);
+  agent::Outbox next;
+  f.agent->step(2.0, 0.1, RobotState{}, next);
+  EXPECT_TRUE(sent<Announce>(next).empty());
+}
+
+TEST(LossyRadio, ABidderAnswersARepeatedAnnounceWithItsBidAgainButLogsOneBid) {
+  Fixture f({}, "", kDelay);
+  const Announce a{"c", 7, 1, 9.0, {}, 10.0};
+  const auto first = f.deliver({f.msg("r1", a)}, 1.0);
+  ASSERT_EQ(sent<Bid>(first).size(), 1u);
+  const auto repeat = f.deliver({f.msg("r1", a)}, 2.0);
+  const auto bids = sent<Bid>(repeat);
+  ASSERT_EQ(bids.size(), 1u) << "its first bid may have been lost";
+  EXPECT_EQ(bids[0].first, "r1");
+  EXPECT_EQ(bids[0].second.auction, 7u);
+  for (const auto& e : repeat.events) EXPECT_NE(e.type, "bid") << "the event log has one bid per auction";
+}
+
+}  // namespace
+}  // namespace demir::test

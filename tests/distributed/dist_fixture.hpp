@@ -6,12 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace demir::test {
@@ -49,6 +51,24 @@ inline int demir_cli(const std::string& args) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+// Whether the world's log at `log` names every robot of `robots` as joined within `seconds`:
+// what a test waits for before it acts on a running team (a fixed pause loses that race on a
+// slow, sanitized build).
+inline bool wait_joined(const fs::path& log, const std::vector<std::string>& robots, double seconds = 30) {
+  const auto all_joined = [&] {
+    const std::string text = slurp(log);
+    return std::all_of(robots.begin(), robots.end(), [&](const std::string& r) {
+      return text.find("demir world: robot " + r + " joined\n") != std::string::npos;
+    });
+  };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!all_joined()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
 // A `demir world` on a free loopback port; its endpoint read from its stdout. Logs in out/.
 struct World {
   fs::path out;
@@ -63,6 +83,9 @@ struct World {
     child = std::make_unique<Child>(args, (out / "world.log").string());
     const std::string line = child->read_line();
     if (line.rfind("endpoint ", 0) == 0) endpoint = line.substr(9);
+  }
+  [[nodiscard]] bool wait_joined(const std::vector<std::string>& robots, double seconds = 30) const {
+    return demir::test::wait_joined(out / "world.log", robots, seconds);
   }
   std::unique_ptr<Child> agent(const std::string& robot, const std::string& config = kWarmup) const {
     return std::make_unique<Child>(

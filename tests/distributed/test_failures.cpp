@@ -31,16 +31,8 @@ TEST(DistributedFailures, KillNineOfAnAgentLeavesTheMissionAchieved) {
   ASSERT_FALSE(w.endpoint.empty());
   std::vector<std::unique_ptr<Child>> agents;
   for (const char* r : {"r1", "r2", "r3", "r4"}) agents.push_back(w.agent(r));
-  // Once all four have joined and the run has begun (a slow, sanitized build may take longer
-  // than the pause below to start them).
-  const auto joined = [&] {
-    const std::string log = slurp(w.out / "world.log");
-    int n = 0;
-    for (auto at = log.find(" joined\n"); at != std::string::npos; at = log.find(" joined\n", at + 1)) ++n;
-    return n;
-  };
-  for (int i = 0; i < 300 && joined() < 4; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_EQ(joined(), 4) << slurp(w.out / "world.log");
+  // Once all four have joined and the run has begun.
+  ASSERT_TRUE(w.wait_joined({"r1", "r2", "r3", "r4"})) << slurp(w.out / "world.log");
   std::this_thread::sleep_for(std::chrono::milliseconds(900));  // ~60 s simulated after joining
   ASSERT_FALSE(agents[3]->wait(0)) << "r4's agent ended before it could be killed";
   ::kill(agents[3]->pid(), SIGKILL);
@@ -107,10 +99,7 @@ TEST(DistributedFailures, BadPeersAreRefusedCountedAndDroppedWhileTheRunGoesOn) 
   // The real agents; then a second agent for r1, which must be refused.
   std::vector<std::unique_ptr<Child>> agents;
   for (const char* r : {"r1", "r2", "r3", "r4"}) agents.push_back(w.agent(r));
-  // Until the real r1 has joined (a fixed pause lost that race on a slow, sanitized build).
-  for (int i = 0; i < 300 && slurp(w.out / "world.log").find("robot r1 joined") == std::string::npos; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_NE(slurp(w.out / "world.log").find("robot r1 joined"), std::string::npos) << "the real r1 never joined";
+  ASSERT_TRUE(w.wait_joined({"r1"})) << "the real r1 never joined:\n" << slurp(w.out / "world.log");
   RawPeer twin(w.endpoint, "twin");
   const auto second = twin.hello("r1", hash);
   EXPECT_FALSE(second.accepted());

@@ -42,8 +42,7 @@ TEST(NetworkNamespaces, AnAgentCutOffLongerThanTheTimeoutsIsPresumedFailedAndThe
         (out / ("agent-" + robot + ".log")).string(), lab.host(host)));
 
   // Cut host 3 once every agent has joined and the run has gone a little way.
-  for (int i = 0; i < 200 && slurp(out / "agent-r4.log").find("joined") == std::string::npos; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(wait_joined(out / "world.log", {"r1", "r2", "r3", "r4"})) << slurp(out / "world.log");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_FALSE(world.wait(0)) << "the run ended before the link was cut:\n" << slurp(out / "world.log");
   ASSERT_TRUE(lab.cut(3)) << lab.error();

@@ -44,6 +44,15 @@ bool eventually(F what) {
 
 std::string hub_endpoint_of(int port) { return "tcp://127.0.0.1:" + std::to_string(port); }
 
+// A DEALER connected to the hub on `port` that is no robot of ours: what a foreign process sends.
+zmq::socket_t rogue_dealer(zmq::context_t& ctx, int port) {
+  zmq::socket_t rogue(ctx, zmq::socket_type::dealer);
+  rogue.set(zmq::sockopt::routing_id, "rogue");
+  rogue.set(zmq::sockopt::linger, 0);
+  rogue.connect(hub_endpoint_of(port));
+  return rogue;
+}
+
 int free_port() {
   zmq::context_t ctx;
   zmq::socket_t s(ctx, zmq::socket_type::rep);
@@ -106,10 +115,7 @@ TEST(ZmqRadio, ForeignSocketBytesAreCountedNotFatal) {
   auto t = make(loader, "{endpoint: '" + hub_endpoint_of(port) + "', max_payload: 64}");
   t->open({"a", "b"}, {"a", "b"}, env, 1);
   zmq::context_t ctx;
-  zmq::socket_t rogue(ctx, zmq::socket_type::dealer);
-  rogue.set(zmq::sockopt::routing_id, "rogue");  // a peer that is no robot of ours
-  rogue.set(zmq::sockopt::linger, 0);
-  rogue.connect(hub_endpoint_of(port));
+  auto rogue = rogue_dealer(ctx, port);
   rogue.send(zmq::str_buffer("junk"), zmq::send_flags::none);
   rogue.send(zmq::str_buffer("two"), zmq::send_flags::sndmore);
   rogue.send(zmq::str_buffer("parts"), zmq::send_flags::none);
@@ -133,10 +139,7 @@ TEST(ZmqRadio, AMessageOverTheSizeLimitIsNeverBuffered) {
   auto t = make(loader, "{endpoint: '" + hub_endpoint_of(port) + "', max_payload: 64}");
   t->open({"a", "b"}, {"a", "b"}, env, 1);
   zmq::context_t ctx;
-  zmq::socket_t rogue(ctx, zmq::socket_type::dealer);
-  rogue.set(zmq::sockopt::routing_id, "rogue");
-  rogue.set(zmq::sockopt::linger, 1000);
-  rogue.connect(hub_endpoint_of(port));
+  auto rogue = rogue_dealer(ctx, port);
   const std::string oversized(1 << 20, 'x');  // 1 MiB: the limit here is 64 KiB + two frames of 64 bytes and headers
   rogue.send(zmq::buffer(oversized), zmq::send_flags::none);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);

@@ -36,12 +36,22 @@ struct RawPeer {
     auto d = demir::distributed::decode(m.to_string_view());
     return d ? std::move(d.frame) : std::nullopt;
   }
-  // The whole join (Hello, Challenge, Proof, Welcome) with `key` as the config digest.
-  control::Welcome hello(const std::string& robot, const std::string& key) {
+  // Hello as `robot`: the world's answer (a Challenge, or a Welcome refusing outright).
+  std::optional<control::Frame> greet(const std::string& robot) {
     control::Frame f;
     f.mutable_hello()->set_robot(robot);
     send(f);
-    auto c = next();
+    return next();
+  }
+  // Hello as `robot`: the nonce of the world's Challenge, or nullopt when no Challenge came.
+  std::optional<std::string> challenge(const std::string& robot) {
+    auto c = greet(robot);
+    if (!c || !c->has_challenge()) return std::nullopt;
+    return c->challenge().nonce();
+  }
+  // The whole join (Hello, Challenge, Proof, Welcome) with `key` as the config digest.
+  control::Welcome hello(const std::string& robot, const std::string& key) {
+    auto c = greet(robot);
     if (!c || !c->has_challenge()) return c && c->has_welcome() ? c->welcome() : control::Welcome{};
     control::Frame p;
     p.mutable_proof()->set_mac(demir::distributed::hello_proof(key, c->challenge().nonce(), robot));

@@ -159,12 +159,9 @@ TEST(Strangers, AForgerWithARecordedJoinCannotClaimARobot) {
     World earlier("strangers_earlier", kWarmup, {"--wait-agents", "3"});
     ASSERT_FALSE(earlier.endpoint.empty());
     RawPeer agent(earlier.endpoint, "r1#recorded");
-    control::Frame hello;
-    hello.mutable_hello()->set_robot("r1");
-    agent.send(hello);
-    const auto c = agent.next();
-    ASSERT_TRUE(c && c->has_challenge());
-    recorded_nonce = c->challenge().nonce();
+    const auto nonce = agent.challenge("r1");
+    ASSERT_TRUE(nonce);
+    recorded_nonce = *nonce;
     EXPECT_EQ(recorded_nonce.size(), demir::distributed::kNonceBytes);
     recorded_mac = demir::distributed::hello_proof(key, recorded_nonce, "r1");
     control::Frame proof;
@@ -179,12 +176,9 @@ TEST(Strangers, AForgerWithARecordedJoinCannotClaimARobot) {
   ASSERT_FALSE(w.endpoint.empty());
   // Replay: same robot, the recorded proof, to a fresh challenge.
   RawPeer forger(w.endpoint, "r1#forger");
-  control::Frame hello;
-  hello.mutable_hello()->set_robot("r1");
-  forger.send(hello);
-  const auto c = forger.next();
-  ASSERT_TRUE(c && c->has_challenge());
-  EXPECT_NE(c->challenge().nonce(), recorded_nonce) << "a nonce must never repeat";
+  const auto nonce = forger.challenge("r1");
+  ASSERT_TRUE(nonce);
+  EXPECT_NE(*nonce, recorded_nonce) << "a nonce must never repeat";
   control::Frame replay;
   replay.mutable_proof()->set_mac(recorded_mac);
   forger.send(replay);

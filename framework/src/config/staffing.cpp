@@ -72,6 +72,9 @@ void validate_staffing(const Mission& mission, const Team& team,
       continue;
     }
     std::vector<int> counts;
+    // Which slots each robot fits, filled while the slots are judged one by one: the matching
+    // below needs the same verdicts, so staffing::fits runs once per robot and slot.
+    std::vector<staffing::SlotRow> rows(team.robots.size(), 0);
     bool slots_ok = true;
     for (std::size_t si = 0; si < task.slots.size(); ++si) {
       const Slot& slot = task.slots[si];
@@ -79,10 +82,13 @@ void validate_staffing(const Mission& mission, const Team& team,
       std::set_union(slot.capabilities.begin(), slot.capabilities.end(), extra.begin(), extra.end(),
                      std::back_inserter(need));
       std::vector<const RobotSpec*> capable, able;  // for the message: which condition fails
-      for (const RobotSpec& robot : team.robots) {
-        if (!robot.has_all(need)) continue;
+      for (std::size_t ri = 0; ri < team.robots.size(); ++ri) {
+        const RobotSpec& robot = team.robots[ri];
+        if (!robot.has_all(need)) continue;  // nor can it fit: `need` is the slot's and the type's capabilities
         capable.push_back(&robot);
-        if (staffing::fits(robot, slot, extra, task.reqcs)) able.push_back(&robot);
+        if (!staffing::fits(robot, slot, extra, task.reqcs)) continue;
+        able.push_back(&robot);
+        rows[ri] |= staffing::slot_bit(si);
       }
       const std::size_t count = static_cast<std::size_t>(slot.count);
       const std::string slot_name = task.slots.size() > 1 ? " slot " + std::to_string(si + 1) : "";
@@ -108,8 +114,6 @@ void validate_staffing(const Mission& mission, const Team& team,
     }
     if (!slots_ok || task.slots.size() < 2) continue;
     const int places = task.reqno();
-    std::vector<staffing::SlotRow> rows;
-    for (const RobotSpec& robot : team.robots) rows.push_back(staffing::slot_row(robot, task.slots, extra, task.reqcs));
     const int matched = staffing::max_filled(counts, rows);
     if (matched < places)
       errs.add(InputError(task.where, "task '" + task.id + "' needs " + std::to_string(places) +

@@ -70,6 +70,7 @@ inline bool wait_joined(const fs::path& log, const std::vector<std::string>& rob
 }
 
 // A `demir world` on a free loopback port; its endpoint read from its stdout. Logs in out/.
+// Not --quiet unless asked: wait_joined reads its "robot X joined" lines.
 struct World {
   fs::path out;
   std::unique_ptr<Child> child;
@@ -77,7 +78,7 @@ struct World {
   World(const std::string& name, const std::string& config, const std::vector<std::string>& extra = {})
       : out(fresh(name)) {
     std::vector<std::string> args{"world", config, "--bind", "tcp://127.0.0.1:0", "--out", out.string(),
-                                  "--deterministic-summary", "--quiet"};
+                                  "--deterministic-summary"};
     if (std::find(extra.begin(), extra.end(), "--wait-agents") == extra.end()) args.insert(args.end(), {"--wait-agents", "20"});
     args.insert(args.end(), extra.begin(), extra.end());
     child = std::make_unique<Child>(args, (out / "world.log").string());

@@ -26,7 +26,7 @@ TEST(NetworkNamespaces, AnAgentCutOffLongerThanTheTimeoutsIsPresumedFailedAndThe
   // link comes back; the agent timeout (1 s) is what the cut must outlast on the world's side,
   // failure_timeout (5 s simulated, 0.2 s wall) on the agents'.
   Child world({"world", kWarmup, "--bind", "tcp://*:0", "--insecure", "--out", out.string(), "--deterministic-summary",
-               "--quiet", "--wait-agents", "20", "--agent-timeout", "1", "--realtime-factor", "25"},
+               "--wait-agents", "20", "--agent-timeout", "1", "--realtime-factor", "25"},
               (out / "world.log").string(), lab.world());
   const std::string line = world.read_line();
   ASSERT_EQ(line.rfind("endpoint tcp://0.0.0.0:", 0), 0u) << line << slurp(out / "world.log");

@@ -27,10 +27,11 @@ YAML
 timeout 90 "$demir" launch "$tmp/three.yaml" --out "$tmp/run" --quiet --agent-timeout 1 --realtime-factor 10 \
   --deterministic-summary >"$out" 2>"$err" &
 timer=$!
-# Once every robot joined (the world says so on stderr), kill r2's agent: a child of this
-# launch (timeout's child), not of a test running beside this one.
+# Once every robot joined (each agent says so in its log: --quiet keeps the world's join lines
+# off stderr), kill r2's agent: a child of this launch (timeout's child), not of a test running
+# beside this one.
 for _ in $(seq 1 300); do
-  [[ $(grep -c "joined" "$err") -ge 3 ]] && break
+  [[ $(cat "$tmp/run/agents/"*.log 2>/dev/null | grep -c "joined the world") -ge 3 ]] && break
   sleep 0.05
 done
 sleep 0.3

@@ -29,7 +29,7 @@ inline std::shared_ptr<WorldFlags> add_world_flags(CLI::App* cmd) {
   cmd->add_option("--out", f->out, "Output folder (default: out)");
   cmd->add_flag("--overwrite", f->overwrite, "Replace demir's output files in --out even if an earlier demir did not write them");
   cmd->add_option("--seed", f->seed, "Seed, overriding the config's");
-  cmd->add_flag("-q,--quiet", f->quiet, "No progress line on stderr");
+  cmd->add_flag("-q,--quiet", f->quiet, "No progress or join lines on stderr (errors and refused peers still)");
   cmd->add_flag("--deterministic-summary", f->deterministic, "Leave wall-clock decision timings out of summary.json");
   cmd->add_option("--wait-agents", f->wait, "Seconds the world waits for every robot's agent to join (default 30)");
   cmd->add_option("--agent-timeout", f->timeout, "Seconds an agent has to answer a request before it is dead (default 5)");

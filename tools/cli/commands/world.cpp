@@ -44,6 +44,7 @@ std::function<int()> setup(CLI::App& app) {
     so.config_key = demir::distributed::config_digest(cfg);
     so.request_timeout = f->timeout;
     so.realtime_factor = f->realtime;
+    so.quiet = f->quiet;
     so.curve = demir::distributed::read_world_curve(cfg.distributed, so.robots);  // CURVE when configured
     if (const auto refusal = demir::distributed::insecure_bind_refusal("demir world", so.bind, so.curve.has_value(), f->insecure);
         !refusal.empty())

@@ -88,7 +88,7 @@ void WorldServer::welcome(const std::string& connection, const std::string& robo
   } else {
     conn_of_[robot] = connection;
     robot_of_[connection] = robot;
-    std::fprintf(stderr, "demir world: robot %s joined\n", robot.c_str());
+    if (!options_.quiet) std::fprintf(stderr, "demir world: robot %s joined\n", robot.c_str());
   }
   try {
     send(connection, reply);

@@ -39,6 +39,7 @@ struct WorldServerOptions {
   std::size_t max_frame{kMaxControlFrameBytes};
   double realtime_factor{0.0};            // > 0: simulated time runs at most this many times wall time
   std::optional<WorldCurve> curve;        // CURVE on: read_world_curve(config.distributed, team)
+  bool quiet{false};                      // no "robot X joined" lines; what peers did wrong is still logged
 };
 
 class WorldServer {

@@ -1,7 +1,7 @@
 # Distributed mode (docs/distributed.md): the runner's agent endpoint seam, the control codec,
 # and `demir world` / `demir agent` / `demir launch` as real processes over real tcp.
 add_executable(test_distributed test_endpoint_seam.cpp test_control_codec.cpp test_lockstep.cpp test_failures.cpp
-  test_strangers.cpp test_netns.cpp test_quiet.cpp)
+  test_strangers.cpp test_netns.cpp test_versions.cpp test_quiet.cpp)
 target_link_libraries(test_distributed PRIVATE demir::demir demir_distributed demir_test_support
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(test_distributed PRIVATE ${CMAKE_SOURCE_DIR}/tests)

@@ -28,12 +28,18 @@ struct RawPeer {
   }
   void send_raw(const std::string& bytes) { s.send(zmq::buffer(bytes), zmq::send_flags::none); }
   void send(const control::Frame& f) { send_raw(demir::distributed::encode(f)); }
-  std::optional<control::Frame> next(int ms = 5000) {
+  // The next message's bytes, undecoded, or nullopt after `ms` of silence.
+  std::optional<std::string> next_bytes(int ms = 5000) {
     zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
     if (zmq::poll(&item, 1, std::chrono::milliseconds(ms)) <= 0) return std::nullopt;
     zmq::message_t m;
     (void)s.recv(m);
-    auto d = demir::distributed::decode(m.to_string_view());
+    return m.to_string();
+  }
+  std::optional<control::Frame> next(int ms = 5000) {
+    const auto bytes = next_bytes(ms);
+    if (!bytes) return std::nullopt;
+    auto d = demir::distributed::decode(*bytes);
     return d ? std::move(d.frame) : std::nullopt;
   }
   // Hello as `robot`: the world's answer (a Challenge, or a Welcome refusing outright).

@@ -73,7 +73,8 @@ TEST(DistributedFailures, BadPeersAreRefusedCountedAndDroppedWhileTheRunGoesOn) 
   ASSERT_FALSE(w.endpoint.empty());
   const std::string hash = warmup_hash();
 
-  // Garbage, two parts, another version, a body agents may not send: counted, dropped.
+  // Garbage, two parts, a body agents may not send: counted, dropped. A Hello of another
+  // version: refused (test_versions.cpp).
   RawPeer junk(w.endpoint);
   junk.send_raw("\xff\xfe not protobuf");
   junk.s.send(zmq::str_buffer("a"), zmq::send_flags::sndmore);
@@ -111,9 +112,9 @@ TEST(DistributedFailures, BadPeersAreRefusedCountedAndDroppedWhileTheRunGoesOn) 
   ASSERT_TRUE(code);
   EXPECT_EQ(*code, 0) << slurp(w.out / "world.log");
   const auto d = json_of(w.out / "distributed.json");
-  EXPECT_EQ(d["malformed_frames"], 3) << d.dump();
+  EXPECT_EQ(d["malformed_frames"], 2) << d.dump();
   EXPECT_EQ(d["unbound_frames"], 1) << d.dump();
-  EXPECT_EQ(d["refused_hellos"], 3) << d.dump();
+  EXPECT_EQ(d["refused_hellos"], 4) << d.dump();
   EXPECT_TRUE(d["dead_agents"].empty()) << d.dump();
   const auto log = slurp(w.out / "world.log");
   EXPECT_NE(log.find("not a control frame"), std::string::npos) << log;

@@ -8,7 +8,7 @@ pkg_check_modules(sodium REQUIRED IMPORTED_TARGET libsodium)
 
 add_library(demir_distributed STATIC
   src/agent_client.cpp src/bind_exposure.cpp src/config_hash.cpp src/control_codec.cpp src/hello_proof.cpp
-  src/log_limiter.cpp src/remote_agent.cpp src/run_report.cpp src/world_server.cpp
+  src/log_limiter.cpp src/remote_agent.cpp src/run_report.cpp src/version_refusal.cpp src/world_server.cpp
   control.proto)
 set_target_properties(demir_distributed PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(demir_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR})

@@ -2,6 +2,7 @@
 
 #include "log_limiter.hpp"
 #include "printable.hpp"
+#include "version_refusal.hpp"
 
 #include <demir/comms/frame.hpp>
 #include <demir/comms/ipc_endpoint.hpp>
@@ -97,6 +98,16 @@ void WorldServer::welcome(const std::string& connection, const std::string& robo
   }
 }
 
+void WorldServer::on_foreign_hello(const std::string& connection, std::uint32_t version) {
+  ++stats_.refused_hellos;
+  note("refused an agent (connection " + printable(connection) + "): " + version_mismatch(version));
+  try {
+    send_bytes(connection, encode_version_refusal(version));
+  } catch (const zmq::error_t&) {
+    // The peer left before its answer: nothing to tell it.
+  }
+}
+
 // A Hello gets a Challenge, whatever robot it names: until a connection proves it holds the
 // config, the world tells it nothing about the team or the run (docs/distributed.md, Joining).
 void WorldServer::on_hello(const std::string& connection, const control::Hello& hello,
@@ -176,6 +187,10 @@ bool WorldServer::pump(long timeout_ms, Awaited* awaited) {
   }
   auto d = decode(parts[1].to_string_view(), options_.max_frame);
   if (!d) {
+    if (const auto version = foreign_hello_version(parts[1].to_string_view(), options_.max_frame)) {
+      on_foreign_hello(connection, *version);
+      return true;
+    }
     ++stats_.malformed;
     note("dropped a control frame from " + printable(connection) + ": " + d.error);
     return true;

@@ -15,7 +15,7 @@ struct DeadAgent {
 
 struct ControlStats {
   std::uint64_t malformed{0};       // control frames refused: oversized, not protobuf, unknown version, no body, wrong kind
-  std::uint64_t refused_hellos{0};  // joins refused: config mismatch (a wrong proof), unknown robot, robot already joined, run already begun
+  std::uint64_t refused_hellos{0};  // joins refused: another protocol version, config mismatch (a wrong proof), unknown robot, robot already joined, run already begun
   std::uint64_t unbound{0};         // frames other than Hello from a connection that is no robot
   std::uint64_t stale{0};           // replies to a request that is no longer awaited
   std::uint64_t spoofed{0};         // outbox messages whose sender is not the connection's robot

@@ -88,6 +88,8 @@ class WorldServer {
   // `key_owner`: the robot the connection's CURVE key belongs to (its User-Id), when CURVE is on.
   void on_hello(const std::string& connection, const control::Hello& hello, const std::optional<std::string>& key_owner);
   void on_proof(const std::string& connection, const control::Proof& proof);
+  // A Hello of another control protocol `version`: refused in that version's terms (version_refusal.hpp).
+  void on_foreign_hello(const std::string& connection, std::uint32_t version);
   void welcome(const std::string& connection, const std::string& robot, const std::string& error);
   // Throws zmq::error_t (EHOSTUNREACH) when the connection is gone.
   void send(const std::string& connection, const control::Frame& frame);

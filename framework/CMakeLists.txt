@@ -4,6 +4,9 @@ configure_file(include/demir/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/
 
 file(GLOB_RECURSE kernel_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE kernel_protos CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto/*.proto)
+# tests/fuzz compiles some of these again with clang's instrumentation: it takes them from
+# here, so that its list is always the kernel's own.
+set_property(GLOBAL PROPERTY DEMIR_KERNEL_SOURCES ${kernel_sources})
 
 add_library(demir SHARED ${kernel_sources})
 add_library(demir::demir ALIAS demir)

@@ -22,7 +22,7 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
   CC=clang CXX=clang++ cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DDEMIR_BUILD_FUZZ=ON -DDEMIR_BUILD_TESTS=OFF -DDEMIR_BUILD_BENCH=OFF
 fi
-# Only the fuzz targets and the dozen kernel sources they compile, not the whole project.
+# Only the fuzz targets and the kernel modules they compile (tests/fuzz/CMakeLists.txt), not the whole project.
 cmake --build "$build" -j "${DEMIR_JOBS:-2}" --target "${targets[@]/#/fuzz_}" fuzz_seed_corpus
 
 # Seeds are regenerated each run so they stay valid if an encoding changes; the committed copies

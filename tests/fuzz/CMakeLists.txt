@@ -3,8 +3,8 @@
 #
 # The decoders' sources are compiled here into a static library with coverage instrumentation
 # and ASan/UBSan, instead of linking the shared kernel: libFuzzer is blind to code built without
-# -fsanitize=fuzzer-no-link, and instrumenting only what the targets need keeps the CI's clang
-# build to a dozen files rather than the whole kernel.
+# -fsanitize=fuzzer-no-link, and instrumenting only the kernel modules the targets need keeps
+# the CI's clang build to about twenty files rather than the whole kernel.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "DEMIR_BUILD_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
 endif()
@@ -18,22 +18,28 @@ target_compile_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined -
   -fno-omit-frame-pointer -g)
 target_link_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined)
 
-add_library(demir_fuzz_kernel STATIC
-  ${kernel}/src/core/error.cpp
-  ${kernel}/src/core/input_file.cpp
-  ${kernel}/src/comms/frame.cpp
-  ${kernel}/src/protocol/codec.cpp
-  ${kernel}/src/config/fields.cpp
-  ${kernel}/src/config/params.cpp
-  ${kernel}/src/config/safe_yaml.cpp
-  ${kernel}/src/config/mission_loader.cpp
-  ${kernel}/src/config/run_config_loader.cpp
-  ${kernel}/src/config/staffing.cpp
-  ${kernel}/src/staffing/slot_rows.cpp
-  ${kernel}/src/staffing/staffing.cpp
-  ${kernel}/src/mission/mission.cpp
-  ${kernel}/src/psplib/instance.cpp
-  ${kernel}/src/psplib/optimum.cpp)
+# Every source of the kernel modules the decoders use, from the kernel's own list
+# (framework/CMakeLists.txt): a file added, split or renamed there is compiled here too. A
+# decoder that comes to need another module fails to link, naming the symbol; add the module.
+# The linker takes from the static library only the objects the targets reach.
+set(fuzz_modules core comms protocol config staffing mission psplib)
+get_property(kernel_sources GLOBAL PROPERTY DEMIR_KERNEL_SOURCES)
+set(fuzz_sources)
+set(modules_seen)
+foreach(src ${kernel_sources})
+  file(RELATIVE_PATH rel ${kernel}/src ${src})  # core/error.cpp
+  string(REGEX MATCH "^[^/]+" module "${rel}")
+  if(module IN_LIST fuzz_modules)
+    list(APPEND fuzz_sources ${src})
+    list(APPEND modules_seen ${module})
+  endif()
+endforeach()
+foreach(module ${fuzz_modules})
+  if(NOT module IN_LIST modules_seen)
+    message(FATAL_ERROR "tests/fuzz: the kernel has no sources in src/${module}/ (renamed? update fuzz_modules)")
+  endif()
+endforeach()
+add_library(demir_fuzz_kernel STATIC ${fuzz_sources})
 target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include)
 target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf PkgConfig::ISAL
   PRIVATE Boost::headers)

@@ -28,20 +28,36 @@ struct RawPeer {
   }
   void send_raw(const std::string& bytes) { s.send(zmq::buffer(bytes), zmq::send_flags::none); }
   void send(const control::Frame& f) { send_raw(demir::distributed::encode(f)); }
-  std::optional<control::Frame> next(int ms = 5000) {
+  // The next message's bytes, undecoded, or nullopt after `ms` of silence.
+  std::optional<std::string> next_bytes(int ms = 5000) {
     zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
     if (zmq::poll(&item, 1, std::chrono::milliseconds(ms)) <= 0) return std::nullopt;
     zmq::message_t m;
     (void)s.recv(m);
-    auto d = demir::distributed::decode(m.to_string_view());
+    return m.to_string();
+  }
+  std::optional<control::Frame> next(int ms = 5000) {
+    const auto bytes = next_bytes(ms);
+    if (!bytes) return std::nullopt;
+    auto d = demir::distributed::decode(*bytes);
     return d ? std::move(d.frame) : std::nullopt;
   }
-  // The whole join (Hello, Challenge, Proof, Welcome) with `key` as the config digest.
-  control::Welcome hello(const std::string& robot, const std::string& key) {
+  // Hello as `robot`: the world's answer (a Challenge, or a Welcome refusing outright).
+  std::optional<control::Frame> greet(const std::string& robot) {
     control::Frame f;
     f.mutable_hello()->set_robot(robot);
     send(f);
-    auto c = next();
+    return next();
+  }
+  // Hello as `robot`: the nonce of the world's Challenge, or nullopt when no Challenge came.
+  std::optional<std::string> challenge(const std::string& robot) {
+    auto c = greet(robot);
+    if (!c || !c->has_challenge()) return std::nullopt;
+    return c->challenge().nonce();
+  }
+  // The whole join (Hello, Challenge, Proof, Welcome) with `key` as the config digest.
+  control::Welcome hello(const std::string& robot, const std::string& key) {
+    auto c = greet(robot);
     if (!c || !c->has_challenge()) return c && c->has_welcome() ? c->welcome() : control::Welcome{};
     control::Frame p;
     p.mutable_proof()->set_mac(demir::distributed::hello_proof(key, c->challenge().nonce(), robot));

@@ -26,7 +26,7 @@ TEST(NetworkNamespaces, AnAgentCutOffLongerThanTheTimeoutsIsPresumedFailedAndThe
   // link comes back; the agent timeout (1 s) is what the cut must outlast on the world's side,
   // failure_timeout (5 s simulated, 0.2 s wall) on the agents'.
   Child world({"world", kWarmup, "--bind", "tcp://*:0", "--insecure", "--out", out.string(), "--deterministic-summary",
-               "--quiet", "--wait-agents", "20", "--agent-timeout", "1", "--realtime-factor", "25"},
+               "--wait-agents", "20", "--agent-timeout", "1", "--realtime-factor", "25"},
               (out / "world.log").string(), lab.world());
   const std::string line = world.read_line();
   ASSERT_EQ(line.rfind("endpoint tcp://0.0.0.0:", 0), 0u) << line << slurp(out / "world.log");
@@ -42,8 +42,7 @@ TEST(NetworkNamespaces, AnAgentCutOffLongerThanTheTimeoutsIsPresumedFailedAndThe
         (out / ("agent-" + robot + ".log")).string(), lab.host(host)));
 
   // Cut host 3 once every agent has joined and the run has gone a little way.
-  for (int i = 0; i < 200 && slurp(out / "agent-r4.log").find("joined") == std::string::npos; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(wait_joined(out / "world.log", {"r1", "r2", "r3", "r4"})) << slurp(out / "world.log");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_FALSE(world.wait(0)) << "the run ended before the link was cut:\n" << slurp(out / "world.log");
   ASSERT_TRUE(lab.cut(3)) << lab.error();

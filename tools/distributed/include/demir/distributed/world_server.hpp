@@ -39,6 +39,7 @@ struct WorldServerOptions {
   std::size_t max_frame{kMaxControlFrameBytes};
   double realtime_factor{0.0};            // > 0: simulated time runs at most this many times wall time
   std::optional<WorldCurve> curve;        // CURVE on: read_world_curve(config.distributed, team)
+  bool quiet{false};                      // no "robot X joined" lines; what peers did wrong is still logged
 };
 
 class WorldServer {
@@ -87,6 +88,8 @@ class WorldServer {
   // `key_owner`: the robot the connection's CURVE key belongs to (its User-Id), when CURVE is on.
   void on_hello(const std::string& connection, const control::Hello& hello, const std::optional<std::string>& key_owner);
   void on_proof(const std::string& connection, const control::Proof& proof);
+  // A Hello of another control protocol `version`: refused in that version's terms (version_refusal.hpp).
+  void on_foreign_hello(const std::string& connection, std::uint32_t version);
   void welcome(const std::string& connection, const std::string& robot, const std::string& error);
   // Throws zmq::error_t (EHOSTUNREACH) when the connection is gone.
   void send(const std::string& connection, const control::Frame& frame);

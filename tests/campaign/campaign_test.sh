@@ -50,11 +50,11 @@ if [[ $mode == cli ]]; then
   "$demir" campaign --runs 24 --seed 5 --max-tasks 3 --max-robots 3 --jobs 2 -q --out "$tmp/j2" >/dev/null
   cmp -s "$tmp/j1/campaign.csv" "$tmp/j2/campaign.csv" && ok || { fail "--jobs changes campaign.csv"; diff "$tmp/j1/campaign.csv" "$tmp/j2/campaign.csv" | head; }
 elif [[ $mode == ci ]]; then
-  # The conditions the large campaign finds clean on main (docs/reliability.md lists what fails
-  # elsewhere): the abstract world over the ideal transport and the short-range radio, with
-  # crashes in half the runs.
+  # The abstract and kinematic worlds over every radio but the loss-free zmq_radio (ideal, short
+  # range, loss, delay, all of them at once), with crashes in half the runs. box2d stays out:
+  # its runs miss the time bound far more often (docs/reliability.md, Campaign).
   expect 0 "^all +200 " -- "$demir" campaign --runs 200 --seed 2026 --jobs 2 --max-tasks 4 --max-robots 4 \
-    --worlds abstract --radios ideal,range --out "$tmp/ci"
+    --worlds abstract,kinematic --radios ideal,range,loss,delay,mixed --out "$tmp/ci"
   [[ $(wc -l <"$tmp/ci/campaign.csv") == 201 ]] && ok || fail "campaign.csv has not 200 rows"
 else
   echo "unknown mode $mode"; exit 2

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <demir/comms/radio_params.hpp>
+#include <demir/check/run_windows.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -18,33 +18,9 @@ std::filesystem::path test_out_dir(const std::string& tag) {
   return std::filesystem::path(::testing::TempDir()) / "demir_runs" / name;
 }
 
-InvariantOptions invariant_options(const RunConfig& config, double delay) {
-  InvariantOptions o;
-  o.detection_window = config.agent.failure_timeout + config.agent.heartbeat_period + delay + 2 * config.time_step;
-  o.credit_grace = delay;
-  // Over a radio that loses, duplicates or delays, two coalitions of one task (a partition, a
-  // lost announce) last until a status reveals them: as long as noticing a failure takes.
-  comms::RadioParams radio;
-  try {
-    radio = comms::RadioParams::read(config.transport.params);
-  } catch (const std::exception&) {
-    // Not the radio's knobs (a transport of its own): judged by its delay alone.
-  }
-  if (delay > 0 || radio.loss > 0 || radio.loss_at_range > 0 || radio.duplicate > 0) {
-    o.duplicate_window = std::max(o.duplicate_window, o.detection_window);
-  }
-  return o;
-}
+InvariantOptions invariant_options(const RunConfig& config, double delay) { return check::run_windows(config, delay); }
 
-InvariantOptions invariant_options(const RunConfig& config) {
-  double delay = 0;
-  try {
-    delay = comms::RadioParams::read(config.transport.params).worst_delay();
-  } catch (const std::exception&) {
-    // Not the radio's knobs: taken as instant.
-  }
-  return invariant_options(config, delay);
-}
+InvariantOptions invariant_options(const RunConfig& config) { return check::run_windows(config); }
 
 std::vector<Violation> expect_invariants(const std::filesystem::path& events, const RunConfig& config,
                                          const InvariantOptions& options) {

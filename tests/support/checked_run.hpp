@@ -15,10 +15,8 @@
 
 namespace demir::test {
 
-// The checker's windows for a run of `config` whose transport delivers within `delay` s:
-// a member's failure is noticed within failure_timeout + delay + two ticks (plus a heartbeat of
-// slack), and a failing member's last confirmation may be `delay` s in flight.
-// Over a lossy or delaying radio a duplicate may also last the detection window.
+// The checker's windows for a run of `config` whose transport delivers within `delay` s
+// (check::run_windows, the rule `demir campaign` uses too).
 InvariantOptions invariant_options(const RunConfig& config, double delay);
 // The same with the delay of the config's radio parameters (for runs made by the command line).
 InvariantOptions invariant_options(const RunConfig& config);

@@ -206,6 +206,28 @@ TEST(Invariants, ACoalitionShortOfItsSlotsStopsWithinTheDetectionWindow) {
   EXPECT_TRUE(check_invariants(in, f.mission, f.team).empty());
 }
 
+// Its leader failing too while the coalition is short: the survivors need the window again to
+// notice that failure (campaign run545: the leader died before it noticed the first one).
+TEST(Invariants, ASecondMemberFailingRestartsTheDetectionWindow) {
+  Fixture f;
+  const std::string head = R"({"t":0,"type":"reqno_changed","task":"c","reqno":3}
+{"t":0,"type":"task_started","task":"c","robots":["r1","r2","r3"]}
+{"t":2,"type":"robot_failed","robots":["r3"]}
+)";
+  const std::string stop = R"({"t":9,"type":"task_stopped","task":"c","robots":["r1","r2"],"reason":"member lost"}
+)";
+  auto check = [&](const std::string& log) {
+    std::istringstream in(log);
+    demir::test::InvariantOptions o;
+    o.detection_window = 5.0;
+    return check_invariants(in, f.mission, f.team, o);
+  };
+  expect_one(check(head + stop), "short", 4);
+  const auto v = check(head + R"({"t":5,"type":"robot_failed","robots":["r1"]}
+)" + stop);
+  EXPECT_TRUE(v.empty()) << demir::test::format_violations(v);
+}
+
 TEST(Invariants, ReportedAchievedWithTasksOpen) {
   Fixture f;
   expect_one(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}

@@ -142,6 +142,7 @@ void Agent::formed(std::uint64_t aid, Outbox& out) {
   auctions_.erase(aid);
   emit({.type = "awarded", .task = task(a.task).id, .robots = a.members, .auctioneer = id()}, out);
   if (auto* c = commitment(a.task)) {
+    c->formed_at = now_;
     c->members = a.members;
     if (c->exec) c->exec->set_coalition(a.members);
   }
@@ -328,10 +329,14 @@ void Agent::on_award(const std::string& from, const protocol::Award& a, const Me
   if (!contains(a.members, id())) {
     // Replaced (the auctioneer took our reply for a decline, or a retransmission crossed it):
     // the commitment that Award gave is void.
-    // Or our leader awarded the task again without us: it presumed us failed.
-    drop_commitments([&](const Commitment& c) {
+    // Or our leader awarded the task again without us: it presumed us failed. If we had started,
+    // we stop, and say so: the log would otherwise keep us in the task.
+    const auto replaced = [&](const Commitment& c) {
       return c.task == t && ((c.auctioneer == from && c.auction == a.auction && !c.started) || c.leader == from);
-    });
+    };
+    if (cur_ && replaced(*cur_) && cur_->started)
+      emit({.type = "task_stopped", .task = a.task, .robots = {id()}, .reason = "left out by " + from}, out);
+    drop_commitments(replaced);
     std::erase_if(pending_awards_, [&](const auto& p) { return p.first == from && p.second.auction == a.auction; });
     // Awarded elsewhere: our own fresh auction for the same task has lost.
     for (auto& [aid, mine] : auctions_)

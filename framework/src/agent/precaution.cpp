@@ -3,6 +3,7 @@
 #include <demir/agent/agent.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace demir::agent {
 
@@ -227,14 +228,14 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   // A member that said it was in place with us now says it is elsewhere, or in a coalition of
   // our task without us: it left (it presumed us failed, or what ended its part reached it and
   // not us). Its status was sent after its Ready (one sender's order is kept), so it is not
-  // stale. Or a member says it is idle a round trip after the coalition formed here: it dropped
-  // out before it was ever ready (an idle robot holds no later commitment either). Without it the
-  // coalition is short: regather, as for a lost member.
+  // stale. Or a member says it is idle after it accepted our award (the auction formed here), or
+  // long after we committed (another's auction: its Award is retransmitted each heartbeat, so by
+  // then the member had it): it dropped out before it was ever ready (an idle robot holds no
+  // later commitment either). Without it the coalition is short: regather, as for a lost member.
   if (cur_ && cur_->leader == id() && contains(cur_->members, from) && !(t == cur_->task && member(beliefs_.snapshot().self))) {
-    const int task_of_cur = cur_->task;
-    const bool awarding = std::any_of(auctions_.begin(), auctions_.end(),
-                                      [&](const auto& kv) { return kv.second.task == task_of_cur && kv.second.awarding; });
-    if (cur_->ready.count(from) || (t < 0 && !awarding && sent > cur_->since + round_trip())) lost_member(from, out);
+    const double idle_after = std::isfinite(cur_->formed_at) ? cur_->formed_at + round_trip()
+                                                             : cur_->since + round_trip() + detector_.timeout(ids.sender);
+    if (cur_->ready.count(from) || (t < 0 && sent > idle_after)) lost_member(from, out);
   }
   if (t < 0 || beliefs_.achieved(t) || ids.info < 0) return;
   const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];

@@ -242,7 +242,13 @@ class Checker {
   void fail_member(const std::string& robot) {
     for (auto& [id, task] : tasks_)
       for (auto& c : task.coalitions) {
-        if (!c.members.count(robot) || c.short_since) continue;
+        if (!c.members.count(robot)) continue;
+        // Already short: another member failing restarts the clock, as it may be the one that
+        // was to notice the first failure (the leader), and the rest need the window to notice it.
+        if (c.short_since) {
+          if (!c.short_reported) c.short_since = now_, c.lost = robot;
+          continue;
+        }
         std::vector<const RobotSpec*> left;
         for (const auto& m : c.members)
           if (m != robot)

@@ -2,6 +2,7 @@
 
 #include <demir/campaign/run_files.hpp>
 #include <demir/check/invariants.hpp>
+#include <demir/check/run_windows.hpp>
 #include <demir/config/run_config.hpp>
 #include <demir/sim/agent_setup.hpp>
 #include <demir/sim/runner.hpp>
@@ -34,9 +35,9 @@ RunOutcome checked_run(const RunSpec& spec, const std::filesystem::path& dir, Pl
     out.tasks_achieved = r.tasks_achieved;
     out.messages = r.transport.sent;
 
-    // The checker's default windows, as every test's run is checked with them.
+    // The windows the run's own agent and radio settings allow, as every test's run is checked.
     const auto events = dir / "events.jsonl";
-    for (const auto& v : check::check_invariants(events.string(), cfg.mission, cfg.team, check::InvariantOptions{}))
+    for (const auto& v : check::check_invariants(events.string(), cfg.mission, cfg.team, check::run_windows(cfg, r.delivery_delay)))
       out.violations.push_back(v.invariant + ": events.jsonl:" + std::to_string(v.line) + ": " + v.message);
 
     std::map<std::string, std::vector<std::string>> type_caps;

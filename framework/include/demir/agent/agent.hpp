@@ -110,6 +110,8 @@ class DEMIR_API Agent {
     bool done_sent{false};   // this member's share is done and the leader was told
     double started_at{0.0};
     double since{0.0};  // s, when this robot committed
+    // s, when its auction formed here (every member accepted); +inf: not this robot's auction
+    double formed_at{std::numeric_limits<double>::infinity()};
     std::set<std::string> ready;  // leader: members in place
     std::set<std::string> done;   // leader: members whose share of the started task is done
     std::unique_ptr<Executor> exec;

@@ -8,7 +8,7 @@
 // and waits for as many keepalive periods as make losing all of them less likely than
 // kFalsePresumption: never less than failure_timeout (a loss-free radio behaves as before),
 // never more than kMaxTimeoutFactor times it (a crash is still noticed). docs/allocation.md,
-// Failure detection.
+// Precaution routines, Failure presumption.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -26,7 +26,7 @@ struct AgentConfig {
   double auction_deadline{0.0};    // s after announcement; 0 = close when the round is quiet
   SourceLocation auction_deadline_where;  // where it was written, if it was
   double heartbeat_period{1.0};    // s between status broadcasts
-  double failure_timeout{5.0};     // s of silence after which a robot is presumed failed
+  double failure_timeout{5.0};     // s of silence after which a robot is presumed failed (longer under loss: FailureDetector)
   double switch_margin{0.2};       // relative cost gain needed to yield a task for another
   // Traffic rules (docs/allocation.md): `statuses: periodic` (a Status every heartbeat) rather
   // than delta; `defer_announce: true` defers a fresh announce to a lower-id free robot.

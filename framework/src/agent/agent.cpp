@@ -239,6 +239,7 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
 
 void Agent::quiet(double now, Outbox& out) {
   now_ = now;
+  beliefs_.snapshot().now = now;
   std::vector<std::uint64_t> due;
   for (const auto& [id, a] : auctions_)
     if (!a.awarding && a.deadline <= 0) due.push_back(id);

@@ -56,7 +56,12 @@ bool Beliefs::mark_achieved(int t) {
   b.precinfo.state = TaskState::achieved;
   b.coalition.clear();
   achieved_order_.push_back(t);
+  achieved_at_.push_back(snap_.now);
   return true;
+}
+
+std::size_t Beliefs::achieved_since(double time) const {
+  return static_cast<std::size_t>(std::lower_bound(achieved_at_.begin(), achieved_at_.end(), time) - achieved_at_.begin());
 }
 
 void Beliefs::mark_in_execution(int t, const std::vector<std::string>& members, double cost, double eta) {

@@ -48,7 +48,11 @@ void Agent::heartbeat(Outbox& out) {
     // announced one by one, by Achieved). Periodic statuses keep sending all of it.
     const auto& order = beliefs_.achieved_in_order();
     const bool whole = periodic_status_ || now_ - achieved_whole_at_ >= setup_.config.failure_timeout - 1e-9;
-    const std::size_t from = whole ? 0 : std::min(achieved_sent_, order.size());
+    // What was learned within the last failure_timeout rides along in every status too: the one
+    // status that carried a new entry may be lost, and the robot that missed it would do the
+    // task again before the whole list came (campaign run6463, 17 % loss).
+    const std::size_t recent = beliefs_.achieved_since(now_ - setup_.config.failure_timeout);
+    const std::size_t from = whole ? 0 : std::min({achieved_sent_, order.size(), recent});
     for (std::size_t i = from; i < order.size(); ++i) s.achieved.push_back(task(order[i]).id);
     s.achieved_from = static_cast<std::uint32_t>(from);
     achieved_sent_ = order.size();

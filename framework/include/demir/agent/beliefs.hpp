@@ -60,6 +60,8 @@ class Beliefs {
   bool mark_achieved(int task);
   // Every task believed achieved, in the order this robot learned it (only ever grows).
   [[nodiscard]] const std::vector<int>& achieved_in_order() const { return achieved_order_; }
+  // The first entry of that order learned at `time` or later (snapshot().now when marked).
+  [[nodiscard]] std::size_t achieved_since(double time) const;
   // The task is executed (or being gathered for) by `members` (robot ids); ignored once achieved.
   void mark_in_execution(int task, const std::vector<std::string>& members, double cost, double eta);
   void mark_in_execution(int task, const std::vector<int>& members, double cost, double eta);  // robot indices
@@ -109,6 +111,7 @@ class Beliefs {
   static_assert(sizeof(Peer) == 64, "a robot's record is one cache line");
   std::vector<Peer> peers_;  // by robot index
   std::vector<int> achieved_order_;
+  std::vector<double> achieved_at_;  // when each entry of achieved_order_ was learned
   std::vector<SavedExecution> saved_;  // by task index
   std::vector<double> coalition_at_;   // by task index
 };

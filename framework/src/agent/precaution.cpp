@@ -38,7 +38,7 @@ void Agent::note_commitment() {
 void Agent::heartbeat(Outbox& out) {
   next_heartbeat_ = now_ + setup_.config.heartbeat_period;
   note_commitment();
-  if (status_due_ || now_ - last_broadcast_ >= keepalive_period() - 1e-9) {
+  if (periodic_status_ || status_due_ || now_ - last_broadcast_ >= keepalive_period() - 1e-9) {
     status_due_ = false;
     protocol::Status s = own_status();
     // Its own state counts too: it may take the task up again itself (docs/allocation.md, Resuming).

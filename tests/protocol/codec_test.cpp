@@ -33,7 +33,8 @@ std::vector<Message> one_of_each() {
           make(Failed{"t1", {"r1"}, "object lost"}),
           make(ReqnoChange{"t1", 3, 2}),
           make(Yield{"t1", "t4"}),
-          make(st)};
+          make(st),
+          make(Relay{encode(make(Bid{"t1", 3, "r2", 6.0, false})), "r2", 2})};
 }
 
 TEST(Codec, EveryMessageTypeRoundTrips) {
@@ -52,6 +53,19 @@ TEST(Codec, ABroadcastsNumberRoundTrips) {
   ASSERT_TRUE(d) << d.error;
   EXPECT_EQ(d.message->cast, 41u);
   EXPECT_EQ(decode(encode(make(Bid{"t1", 3, "r2", 6.0, true}))).message->cast, 0u) << "a unicast has none";
+}
+
+TEST(Codec, ARelayCarriesTheOriginalByteForByte) {
+  Message original = make(Announce{"t1", 3, 2, 4.25, {"r1"}, 0.5});
+  original.sender = "r7", original.seq = 12, original.cast = 5;
+  const auto d = decode(encode(make(Relay{encode(original), "", 1})));
+  ASSERT_TRUE(d) << d.error;
+  const auto& relay = std::get<Relay>(d.message->body);
+  const auto inner = decode(relay.message);
+  ASSERT_TRUE(inner) << inner.error;
+  EXPECT_EQ(*inner.message, original);  // its sender, number and time stay its own
+  EXPECT_FALSE(decode(encode(make(Relay{"", "", 1})))) << "a relay of nothing";
+  EXPECT_FALSE(decode(encode(make(Relay{encode(original), "", 0})))) << "a relay that went through nobody";
 }
 
 TEST(Codec, EncodingIsDeterministic) {

@@ -4,9 +4,10 @@
 // checker. Prints one markdown row per config and condition; every run not achieved or with a
 // violation goes to stderr with its seed, so it can be run again with `demir run --seed`.
 //
-//   demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D]... [--plugins DIR] FILE...
+//   demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D[,R]]... [--plugins DIR] FILE...
 //
-// Conditions (latency s, jitter s, loss, duplication) default to the four of the radio grid test.
+// Conditions (latency s, jitter s, loss, duplication, and optionally the range as a fraction of
+// the arena's diagonal) default to the four of the radio grid test.
 // Exit 0 iff every run was achieved with no violation.
 #include "support/checked_run.hpp"
 #include "support/radio_conditions.hpp"
@@ -43,8 +44,11 @@ test::RadioConditions parse_condition(const std::string& text) {
   test::RadioConditions c;
   char comma = 0;
   std::istringstream in(text);
-  if (!(in >> c.latency >> comma >> c.jitter >> comma >> c.loss >> comma >> c.duplicate) || !in.eof()) {
-    std::fprintf(stderr, "--condition '%s': expected LATENCY,JITTER,LOSS,DUP\n", text.c_str());
+  bool ok = static_cast<bool>(in >> c.latency >> comma >> c.jitter >> comma >> c.loss >> comma >> c.duplicate);
+  if (ok && !in.eof()) ok = (in >> comma >> c.range) && comma == ',' && c.range > 0 && in.eof();
+  if (!ok || !in.eof()) {
+    std::fprintf(stderr, "--condition '%s': expected LATENCY,JITTER,LOSS,DUP[,RANGE] (RANGE: a fraction of the arena's diagonal)\n",
+                 text.c_str());
     std::exit(2);
   }
   return c;
@@ -52,7 +56,7 @@ test::RadioConditions parse_condition(const std::string& text) {
 
 
 constexpr const char* kUsage =
-    "usage: demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D]... [--plugins DIR] FILE...\n";
+    "usage: demir_radio_sweep [--seeds N] [--first-seed S] [--condition L,J,P,D[,R]]... [--plugins DIR] FILE...\n";
 
 // A number of the command line, or exit 2 saying which option it was for.
 template <class T>
@@ -130,6 +134,7 @@ int sweep(int argc, char** argv) {
         sim::RunOptions opt;
         opt.out_dir = scratch;
         opt.deterministic_summary = true;
+        for (const auto& f : cfg.failures) opt.failures.push_back({f.robot, f.at});  // as `demir run` does
         std::filesystem::remove_all(scratch);
         const auto r = sim::run(cfg, opt, loader);
         const auto v = test::check_invariants((scratch / "events.jsonl").string(), cfg.mission, cfg.team,

@@ -9,6 +9,7 @@ namespace demir::test {
 std::string RadioConditions::label() const {
   std::ostringstream s;
   s << "latency " << latency << " s, jitter " << jitter << " s, loss " << loss << ", dup " << duplicate;
+  if (range > 0) s << ", range " << range << " diagonal";
   return s.str();
 }
 
@@ -20,6 +21,7 @@ RunConfig on_radio(RunConfig config, const RadioConditions& c) {
   node["jitter"] = c.jitter;
   node["loss"] = c.loss;
   node["duplicate"] = c.duplicate;
+  if (c.range > 0) node["range"] = c.range * config.mission.scenario.arena.norm();
   // loss_at_range would scale a loss of 0 up to its own value: the condition is the loss.
   if (node["loss_at_range"]) node.remove("loss_at_range");
   config.transport.id = "zmq_radio";

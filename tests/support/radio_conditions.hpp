@@ -14,8 +14,10 @@ struct RadioConditions {
   double jitter{0.0};     // s
   double loss{0.0};       // probability
   double duplicate{0.0};  // probability
+  double range{0.0};      // fraction of the arena's diagonal; 0 = the config's own range
 
-  [[nodiscard]] std::string label() const;  // "latency 0.5 s, jitter 0.5 s, loss 0.3, dup 0.1"
+  // "latency 0.5 s, jitter 0.5 s, loss 0.3, dup 0.1" (", range 0.5 diagonal" when set)
+  [[nodiscard]] std::string label() const;
 };
 
 // `config` with its transport replaced by zmq_radio under `conditions`. The agent settings are

@@ -1,6 +1,7 @@
 // The agent's tick, message dispatch and cost helpers. Negotiation is in negotiator.cpp, the
 // precaution routines in precaution.cpp; docs/allocation.md explains the rules.
 #include <demir/agent/agent.hpp>
+#include <demir/protocol/codec.hpp>
 #include <demir/protocol/timing.hpp>
 #include <demir/staffing/reqno_rule.hpp>
 #include <demir/staffing/staffing.hpp>
@@ -49,9 +50,14 @@ Agent::Agent(AgentSetup setup)
       costs_(std::make_unique<Costs>(*this)),
       view_(setup_.mission->scenario, setup_.spatial),
       beliefs_(*setup_.mission, *setup_.team, setup_.spec.id, *costs_, setup_.team_index),
-      detector_(beliefs_.robot_count(), setup_.config.failure_timeout, keepalive_period(), setup_.delivery_delay),
+      relayer_(beliefs_.robot_count(),
+               relay_hops(setup_.config.relay_hops, setup_.team->robots.size(), setup_.radio_range,
+                          setup_.mission->scenario.arena.norm()),
+               2.0 * keepalive_period() + setup_.delivery_delay, setup_.config.failure_timeout),
+      detector_(beliefs_.robot_count(), setup_.config.failure_timeout, keepalive_period(), path_delay()),
       rng_(seed_of(setup_.seed, setup_.spec.id)) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
+  beliefs_.snapshot().unheard_count = relayer_.on();
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).
   periodic_status_ = setup_.config.periodic_statuses;
@@ -103,6 +109,11 @@ void Agent::send(const std::string& to, protocol::Body body, Outbox& out) {
   m.seq = ++seq_;
   m.time = now_;
   m.body = std::move(body);
+  if (const int r = to.empty() ? -1 : beliefs_.robot_index(to); r >= 0 && !relayer_.neighbour(r, now_)) {
+    // Not heard directly of late: out of range, maybe; every robot passes it on, addressed.
+    send("", protocol::Relay{protocol::encode(m), to, 1}, out);
+    return;
+  }
   if (to.empty()) {
     m.cast = ++cast_;
     last_broadcast_ = now_;
@@ -220,21 +231,48 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
     const int r = ids->sender;
     if (r == beliefs_.snapshot().self) continue;
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
-    auto& n = beliefs_.news(r);
-    n.last_heard = std::max(n.last_heard, now);
-    detector_.heard(r, m.cast, n.presumed_failed);
-    if (n.presumed_failed) {
-      // It speaks again: the presumption was wrong (a partition or a long silence).
-      n.presumed_failed = false;
-      beliefs_.mark_alive(r);
-      dirty_ = true;
-      status_due_ = true;  // it missed our news while cut off: tell it where we stand, all of it
-      achieved_whole_at_ = -std::numeric_limits<double>::infinity();
+    heard(r, now, m.cast, true);
+    if (const auto* relay = std::get_if<protocol::Relay>(&m.body)) {
+      unwrap(*relay, out);
+      continue;
     }
+    if (m.cast && relayer_.on())
+      if (auto relay = relayer_.pass_on(m, protocol::encode(m), "", 0, id(), now_)) send("", std::move(*relay), out);
     handle(m, *ids, out);
   }
   resolve_awards(out);
   note_commitment();
+}
+
+void Agent::heard(int r, double at, std::uint64_t cast, bool direct) {
+  auto& n = beliefs_.news(r);
+  const bool news = at > n.last_heard;
+  n.last_heard = std::max(n.last_heard, at);
+  if (direct) {
+    detector_.heard(r, cast, n.presumed_failed);
+    relayer_.heard_directly(r, at);
+  }
+  // It speaks again (a partition, or a long silence): the presumption was wrong. A relayed
+  // message older than what was last heard of it proves nothing new.
+  if (n.presumed_failed && (direct || news)) {
+    n.presumed_failed = false;
+    beliefs_.mark_alive(r);
+    dirty_ = true;
+    status_due_ = true;  // it missed our news while cut off: tell it where we stand, all of it
+    achieved_whole_at_ = -std::numeric_limits<double>::infinity();
+  }
+}
+
+void Agent::unwrap(const protocol::Relay& relay, Outbox& out) {
+  auto d = protocol::decode(relay.message);
+  if (!d.message || std::holds_alternative<protocol::Relay>(d.message->body)) return;  // relays never nest
+  const auto& m = *d.message;
+  resolve(m, beliefs_.robot_ids(), beliefs_.mission(), relay_ids_);
+  const int r = relay_ids_.sender;
+  if (r < 0 || r == beliefs_.snapshot().self || m.time > now_ || !beliefs_.first_time(r, m.seq)) return;
+  heard(r, m.time, 0, false);
+  if (auto next = relayer_.pass_on(m, relay.message, relay.to, relay.hops, id(), now_)) send("", std::move(*next), out);
+  if (relay.to.empty() || relay.to == id()) handle(m, relay_ids_, out);
 }
 
 void Agent::quiet(double now, Outbox& out) {
@@ -280,7 +318,11 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
 
 // ---- timing -----------------------------------------------------------------------------
 
-double Agent::round_trip() const { return protocol::round_trip(setup_.delivery_delay, dt_); }
+double Agent::round_trip() const { return protocol::round_trip(path_delay(), dt_); }
+
+double Agent::path_delay() const {
+  return setup_.delivery_delay * (relayer_.on() ? static_cast<double>(relayer_.max_hops()) : 1.0);
+}
 
 // agent.auction_deadline when set; else, over a radio that delays, long enough for the announce
 // to reach every bidder and its bid to come back; else 0 (the quiet round closes it: with
@@ -446,16 +488,31 @@ Agent::Commitment* Agent::commitment(int t) {
 // Whether the robots believed alive and free to join (uncommitted, or on a solo task they
 // would bid from) can fill the task's slots now. An auction that cannot fill them only costs
 // every robot a round of messages, and on big teams these futile rounds dominate.
+//
+// When relaying, robots presumed failed count as free: over a short radio silence mostly means
+// out of range, and the task is staged for them (needs_unheard).
 bool Agent::staffable_now(int t) const {
   const auto& robots = beliefs_.snapshot().robots;
   std::vector<int> free;
   for (std::size_t r = 0; r < robots.size(); ++r) {
-    if (!robots[r].alive) continue;
+    if (!robots[r].alive) {
+      if (beliefs_.snapshot().unheard_count) free.push_back(static_cast<int>(r));
+      continue;
+    }
     const int c = robots[r].task;
     const bool solo = c >= 0 && beliefs_.task(c).coalition.size() <= 1;
     if (c < 0 || solo || static_cast<int>(r) == beliefs_.snapshot().self) free.push_back(static_cast<int>(r));
   }
   return fill(t, {}, free).has_value();
+}
+
+bool Agent::needs_unheard(int t) const {
+  if (!beliefs_.snapshot().unheard_count) return false;
+  const auto& robots = beliefs_.snapshot().robots;
+  std::vector<int> heard;
+  for (std::size_t r = 0; r < robots.size(); ++r)
+    if (robots[r].alive) heard.push_back(static_cast<int>(r));
+  return !fill(t, {}, heard) && staffable_now(t);
 }
 
 // ---- selection --------------------------------------------------------------------------

@@ -14,7 +14,8 @@ void resolve(const protocol::Message& m, const IdIndex& team, const Mission& mis
   const std::vector<std::string>* members = nullptr;
   std::visit(
       [&](const auto& b) {
-        if (!b.task.empty()) ids.task = mission.find(b.task);
+        if constexpr (requires { b.task; })
+          if (!b.task.empty()) ids.task = mission.find(b.task);
         if constexpr (requires { b.members; }) members = &b.members;
       },
       m.body);

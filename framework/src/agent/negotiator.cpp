@@ -86,7 +86,7 @@ void Agent::close_auction(std::uint64_t aid, Outbox& out) {
   }
   const auto chosen = fill(a.task, a.keep, candidates(a));
   if (!chosen) {
-    cancel_auction(aid, "could not fill slots", out);
+    if (!stage(a, out)) cancel_auction(aid, "could not fill slots", out);
     return;
   }
   a.awarding = true;
@@ -99,6 +99,42 @@ void Agent::close_auction(std::uint64_t aid, Outbox& out) {
     commit(a.task, id(), aid, a.members, a.own_cost, false);
   }
   award(a, out);
+}
+
+// Partial connectivity (docs/allocation.md): robots this one cannot hear could fill the task, so
+// it takes the task alone and goes to where it begins, recruiting each heartbeat (the
+// understaffed rule): robots meet where their task is, in range of each other. It gives up
+// after its travel and six failure timeouts more, and backs off from the task.
+bool Agent::stage(OwnAuction& a, Outbox& out) {
+  if (cur_ || next_ || !a.keep.empty() || !std::isfinite(a.own_cost) || !needs_unheard(a.task) ||
+      !suitable(beliefs_.snapshot().self, a.task))
+    return false;
+  a.awarding = true;
+  a.members = {id()};
+  a.accepted = {id()};
+  commit(a.task, id(), a.id, a.members, a.own_cost, false);
+  cur_->staged_until = now_ + a.own_cost + 6.0 * setup_.config.failure_timeout;
+  retry_after_[a.task] = now_ + retry_delay();
+  award(a, out);
+  return true;
+}
+
+void Agent::give_up_staging(Outbox& out) {
+  if (!cur_ || cur_->started || cur_->leader != id() || now_ < cur_->staged_until ||
+      static_cast<int>(cur_->members.size()) >= beliefs_.task(cur_->task).reqno)
+    return;
+  const int t = cur_->task;
+  const std::string reason = "no coalition came";
+  std::vector<std::uint64_t> recruiting;
+  for (const auto& [aid, a] : auctions_)
+    if (a.task == t) recruiting.push_back(aid);
+  for (const auto aid : recruiting) cancel_auction(aid, reason, out);
+  // Its Award put the task in execution in others' beliefs: the Cancel of that auction voids it.
+  send("", protocol::Cancel{task(t).id, cur_->auction, reason}, out);
+  emit({.type = "auction_cancelled", .task = task(t).id, .robots = {id()}, .reason = reason}, out);
+  drop_task(t);
+  beliefs_.mark_open(t);
+  back_off(t);
 }
 
 // Alive bidders and self (when not already a kept member), by cost then id.

@@ -81,7 +81,8 @@ void Agent::heartbeat(Outbox& out) {
   // A member whose share is done waits for the leader's Achieved: it says so again.
   if (cur_ && cur_->started && cur_->done_sent && cur_->leader != id())
     send(cur_->leader, protocol::Ready{task(cur_->task).id, cur_->leader, true}, out);
-  // A coalition short of members (a failed re-recruit) tries again.
+  give_up_staging(out);
+  // A coalition short of members (a failed re-recruit, or staged) tries again.
   if (cur_ && cur_->leader == id() && static_cast<int>(cur_->members.size()) < beliefs_.task(cur_->task).reqno) {
     const auto r = retry_after_.find(cur_->task);
     if (r == retry_after_.end() || now_ >= r->second) recruit("understaffed", out);

@@ -25,7 +25,7 @@ const std::vector<std::string> kRobotKeys{"id", "capabilities", "capacity", "max
 const std::vector<std::string> kGenerateKeys{"count", "prefix", "capabilities", "capacity", "max_speed", "radius"};
 const std::vector<std::string> kSelections{"dptss", "greedy", "random"};
 const std::vector<std::string> kAgentKeys{"auction_deadline", "heartbeat_period", "failure_timeout", "switch_margin",
-                                          "statuses", "defer_announce"};
+                                          "statuses", "defer_announce", "relay_hops"};
 
 // A robot's numbers other than its id and start, shared by explicit robots and generators.
 void read_body(const Params& r, RobotSpec& spec, ErrorList& errs) {
@@ -192,6 +192,12 @@ void read_agent(const Params& root, AgentConfig& agent, ErrorList& errs) {
     agent.periodic_statuses = statuses == "periodic";
   });
   errs.attempt([&] { agent.defer_announce = a.boolean("defer_announce", agent.defer_announce); });
+  errs.attempt([&] {
+    if (!a.has("relay_hops")) return;
+    const long hops = a.integer("relay_hops", 0);
+    if (hops < 0 || hops > 64) a.fail("relay_hops", "'relay_hops': expected a whole number from 0 to 64, found " + std::to_string(hops));
+    agent.relay_hops = static_cast<int>(hops);
+  });
   if (agent.failure_timeout <= agent.heartbeat_period)
     errs.add(InputError(a.has("failure_timeout") ? a.location("failure_timeout") : a.location(),
                         "'failure_timeout' must exceed 'heartbeat_period', or every robot would be presumed failed"));

@@ -155,6 +155,9 @@ class GuardedTransport final : public Transport {
   [[nodiscard]] double max_delivery_delay() const override {
     return origin_.call("max_delivery_delay()", [&] { return inner_->max_delivery_delay(); });
   }
+  [[nodiscard]] double range() const override {
+    return origin_.call("range()", [&] { return inner_->range(); });
+  }
   [[nodiscard]] std::optional<double> next_delivery() const override {
     return origin_.call("next_delivery()", [&] { return inner_->next_delivery(); });
   }

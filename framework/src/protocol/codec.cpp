@@ -110,6 +110,9 @@ void to_wire(const Body& body, wire::WireMessage& w) {
           }
           put(m->mutable_achieved(), b.achieved);
           m->set_achieved_from(b.achieved_from);
+        } else if constexpr (std::is_same_v<T, Relay>) {
+          auto* m = w.mutable_relay();
+          m->set_message(b.message), m->set_to(b.to), m->set_hops(b.hops);
         }
       },
       body);
@@ -188,6 +191,9 @@ std::optional<Body> from_wire(const wire::WireMessage& w, std::string& error) {
       }
       return s;
     }
+    case C::kRelay:
+      if (w.relay().message().empty() || w.relay().hops() == 0) return bad("relay without a message or hop count");
+      return Relay{w.relay().message(), w.relay().to(), w.relay().hops()};
     case C::BODY_NOT_SET: break;
   }
   return bad("message has no body (or a body type this version does not know)");
@@ -198,7 +204,7 @@ std::optional<Body> from_wire(const wire::WireMessage& w, std::string& error) {
 const char* type_name(const Body& body) {
   static constexpr const char* names[] = {"announce", "bid",    "award",  "reply",  "cancel",
                                           "ready",    "start",  "stop",   "achieved", "failed",
-                                          "reqno_change", "yield", "status"};
+                                          "reqno_change", "yield", "status", "relay"};
   static_assert(std::variant_size_v<Body> == std::size(names));
   return names[body.index()];
 }

@@ -94,7 +94,8 @@ std::vector<char> RequirementClasses::set_team(const MissionGraph& g, const Beli
   std::vector<int> alive(profiles_.size(), 0);
   for (std::size_t k = 0; k < s.robots.size(); ++k)
     // Self is running, so it counts whatever others believe about it.
-    if (s.robots[k].alive || static_cast<int>(k) == s.self) ++alive[static_cast<std::size_t>(robot_profile_[k])];
+    if (s.robots[k].alive || s.unheard_count || static_cast<int>(k) == s.self)
+      ++alive[static_cast<std::size_t>(robot_profile_[k])];
   bool same_alive = same_team;
   for (std::size_t p = 0; p < profiles_.size(); ++p) {
     same_alive &= profiles_[p].alive == alive[p];

@@ -26,7 +26,8 @@ void load_tie_break(const RunConfig& config, PluginLoader& loader, AgentPlugins&
 }
 
 agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& plugins, const RobotSpec& robot,
-                                   const Pose2& start, bool spatial, double delivery_delay) {
+                                   const Pose2& start, bool spatial, double delivery_delay,
+                                   double radio_range) {
   agent::AgentSetup s;
   s.spec = robot;
   s.spec.start = start;
@@ -40,6 +41,7 @@ agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& 
   s.config = config.agent;
   s.spatial = spatial;
   s.delivery_delay = delivery_delay;
+  s.radio_range = radio_range;
   s.seed = config.seed;
   return s;
 }

@@ -131,7 +131,8 @@ RunResult run(const RunConfig& config, const RunOptions& options, PluginLoader& 
   std::vector<std::unique_ptr<AgentEndpoint>> agents;
   for (const auto& r : team.robots) {
     ids.push_back(r.id);
-    auto setup = make_agent_setup(config, plugins, r, world->robot(r.id).pose, spatial, transport->max_delivery_delay());
+    auto setup = make_agent_setup(config, plugins, r, world->robot(r.id).pose, spatial, transport->max_delivery_delay(),
+                                  transport->range());
     agents.push_back(options.agents ? options.agents(std::move(setup))
                                     : std::make_unique<LocalAgent>(std::move(setup)));
   }

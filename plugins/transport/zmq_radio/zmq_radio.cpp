@@ -174,6 +174,9 @@ class ZmqRadio final : public demir::Transport {
   // Observing the radio settles it first; the sockets are state the caller cannot see, so doing
   // this in a const function changes nothing observable except making the answer exact.
   [[nodiscard]] double max_delivery_delay() const override { return radio_.worst_delay(); }
+  [[nodiscard]] double range() const override {
+    return radio_.range > 0.0 ? radio_.range : std::numeric_limits<double>::infinity();
+  }
   [[nodiscard]] std::optional<double> next_delivery() const override {
     const_cast<ZmqRadio*>(this)->settle();
     return mailbox_.next();

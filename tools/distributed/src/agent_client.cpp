@@ -14,6 +14,7 @@
 #include <chrono>
 #include <climits>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -160,7 +161,9 @@ AgentClientStats serve_agent(const RunConfig& config, const AgentClientOptions& 
     reply.set_seq(req.seq());
     if (req.has_start()) {
       auto setup = sim::make_agent_setup(config, plugins, me, from_proto(req.start().start()), req.start().spatial(),
-                                         req.start().delivery_delay());
+                                         req.start().delivery_delay(),
+                                         req.start().radio_range() > 0 ? req.start().radio_range()
+                                                                       : std::numeric_limits<double>::infinity());
       setup.seed = req.start().seed();  // the world's, which a --seed of its own may have set
       agent = std::make_unique<agent::Agent>(std::move(setup));
       reply.set_busy(false);

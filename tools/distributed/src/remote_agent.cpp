@@ -3,6 +3,7 @@
 #include <demir/comms/printable_id.hpp>
 #include <demir/protocol/codec.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 namespace demir::distributed {
@@ -54,12 +55,13 @@ bool RemoteAgent::call(double now, control::Request request, agent::Outbox& out,
   return true;
 }
 
-void RemoteAgent::start(const Pose2& start, bool spatial, double delivery_delay, std::uint64_t seed) {
+void RemoteAgent::start(const agent::AgentSetup& setup) {
   control::Request r;
-  to_proto(start, *r.mutable_start()->mutable_start());
-  r.mutable_start()->set_spatial(spatial);
-  r.mutable_start()->set_delivery_delay(delivery_delay);
-  r.mutable_start()->set_seed(seed);
+  to_proto(setup.spec.start.value_or(Pose2{}), *r.mutable_start()->mutable_start());
+  r.mutable_start()->set_spatial(setup.spatial);
+  r.mutable_start()->set_delivery_delay(setup.delivery_delay);
+  r.mutable_start()->set_seed(setup.seed);
+  if (std::isfinite(setup.radio_range)) r.mutable_start()->set_radio_range(setup.radio_range);
   agent::Outbox ignored;
   call(0.0, std::move(r), ignored);
 }
@@ -91,7 +93,7 @@ void RemoteAgent::quiet(double now, agent::Outbox& out) {
 sim::AgentFactory remote_agents(WorldServer& server) {
   return [&server](agent::AgentSetup setup) -> std::unique_ptr<sim::AgentEndpoint> {
     auto e = std::make_unique<RemoteAgent>(server, setup.spec.id);
-    e->start(setup.spec.start.value_or(Pose2{}), setup.spatial, setup.delivery_delay, setup.seed);
+    e->start(setup);
     return e;
   };
 }

@@ -20,6 +20,7 @@
 #include <demir/agent/executor.hpp>
 #include <demir/agent/failure_detector.hpp>
 #include <demir/agent/message_ids.hpp>
+#include <demir/agent/relayer.hpp>
 #include <demir/config/run_config.hpp>
 #include <demir/interfaces/cost_function.hpp>
 #include <demir/interfaces/task_type.hpp>
@@ -51,6 +52,9 @@ struct AgentSetup {
   // s, the transport's Transport::max_delivery_delay(): the negotiation windows derive from it
   // (docs/allocation.md, Timing).
   double delivery_delay{0.0};
+  // m, the transport's Transport::range(): shorter than the arena's diagonal, the agent relays
+  // what it hears (docs/allocation.md, Partial connectivity).
+  double radio_range{std::numeric_limits<double>::infinity()};
   // The team's ids by position, shared by the agents of one process: every robot looks up the
   // sender of every message, and one table stays in cache where one per agent did not. Null, or
   // not the team's: the agent builds its own.
@@ -112,6 +116,8 @@ class DEMIR_API Agent {
     double since{0.0};  // s, when this robot committed
     // s, when its auction formed here (every member accepted); +inf: not this robot's auction
     double formed_at{std::numeric_limits<double>::infinity()};
+    // s; finite: held alone for members it could not hear (stage()), given up at this time
+    double staged_until{std::numeric_limits<double>::infinity()};
     std::set<std::string> ready;  // leader: members in place
     std::set<std::string> done;   // leader: members whose share of the started task is done
     std::unique_ptr<Executor> exec;
@@ -140,6 +146,10 @@ class DEMIR_API Agent {
   void send(const std::string& to, protocol::Body body, Outbox& out);
   void emit(Event e, Outbox& out);
   void handle(const protocol::Message& m, const MessageIds& ids, Outbox& out);
+  // Robot r proves alive at `at` (s): directly heard now, or sent at `at` and relayed.
+  void heard(int r, double at, std::uint64_t cast, bool direct);
+  // A relayed message: passed on (Relayer) and, when for us, handled as if heard from its sender.
+  void unwrap(const protocol::Relay& relay, Outbox& out);
   void on_announce(const std::string& from, double sent, const protocol::Announce& a, const MessageIds& ids, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0
@@ -216,6 +226,15 @@ class DEMIR_API Agent {
   // Timing (docs/allocation.md): how long a message and its answer may take over this radio, and
   // how long an auction stays open (0: until the round is quiet).
   [[nodiscard]] double round_trip() const;
+  // s, the longest a message may take to reach any robot: the transport's delay, once per hop
+  // when relaying.
+  [[nodiscard]] double path_delay() const;
+  // Partial connectivity: the task needs robots this one cannot hear now (presumed failed);
+  // an auction of it that could not fill its slots leaves this robot holding it alone, on its
+  // way to the task, recruiting (docs/allocation.md, Partial connectivity).
+  [[nodiscard]] bool needs_unheard(int task) const;
+  [[nodiscard]] bool stage(OwnAuction& a, Outbox& out);
+  void give_up_staging(Outbox& out);
   [[nodiscard]] double auction_window() const;
   [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
   [[nodiscard]] double remaining(const Commitment& c) const;
@@ -233,6 +252,8 @@ class DEMIR_API Agent {
   RobotState state_;
   std::uint64_t seq_{0};
   std::uint64_t cast_{0};  // broadcasts sent (Message::cast)
+  Relayer relayer_;
+  MessageIds relay_ids_;  // a relayed message's ids
   FailureDetector detector_;
   double next_heartbeat_{0.0};
   double silent_since_{-1e300};  // the earliest last-heard time of a robot alive at the last scan

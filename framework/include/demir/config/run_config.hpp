@@ -32,6 +32,10 @@ struct AgentConfig {
   // than delta; `defer_announce: true` defers a fresh announce to a lower-id free robot.
   bool periodic_statuses{false};
   bool defer_announce{false};
+  // Relaying (docs/allocation.md, Partial connectivity): how many robots a message may go
+  // through; -1 (unset) = as many as the team needs when the radio's range is shorter than the
+  // arena's diagonal, else none; 0 = never relay.
+  int relay_hops{-1};
 };
 
 // `failures:` (docs/config.md): robot `robot` stops for good at simulated time `at`. An

@@ -8,6 +8,7 @@
 #include <demir/plugin/plugin.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -84,6 +85,10 @@ class DEMIR_API Transport : public Plugin {
   // award, join) from it (docs/allocation.md, Timing), and validate refuses an
   // agent.auction_deadline shorter than it. Plugin ABI 6.
   [[nodiscard]] virtual double max_delivery_delay() const { return 0.0; }
+  // The farthest a message travels, m, between sender and receiver; +inf (the default) = to every
+  // robot wherever it is. Agents relay what they hear when it is shorter than the arena's
+  // diagonal (docs/allocation.md, Partial connectivity). Plugin ABI 9.
+  [[nodiscard]] virtual double range() const { return std::numeric_limits<double>::infinity(); }
   // Simulated time of the next message still in flight, nullopt when nothing is.
   [[nodiscard]] virtual std::optional<double> next_delivery() const = 0;
   [[nodiscard]] virtual TransportStats stats() const = 0;

@@ -29,8 +29,8 @@ inline namespace v1 {
 // 3: Envelope::payload is a shared Payload; Mission's id index is an IdIndex.
 // 4: TransportEnvironment::placement(). 5: Transport::receive_view().
 // 6: Info::validate_params; TaskType::world_needs() and WorldFeatures.
-// 7: Transport::max_delivery_delay(). 8: TaskType::can_begin().
-inline constexpr std::uint32_t kAbiVersion = 8;
+// 7: Transport::max_delivery_delay(). 8: TaskType::can_begin(). 9: Transport::range().
+inline constexpr std::uint32_t kAbiVersion = 9;
 
 enum class Kind : std::uint32_t {
   task_type = 1,

@@ -119,8 +119,18 @@ struct Status {
   bool operator==(const Status&) const = default;
 };
 
+// Another robot's message passed on over a radio that does not reach the whole team
+// (docs/protocol.md, Relay): the original as it was encoded, so its sender, number and time
+// stay its own. Never nested: a relay of a relay passes on the original with one hop more.
+struct Relay {
+  std::string message;    // the original's encoding (protocol::encode), checksum included
+  std::string to;         // its addressee, "" = everyone (a broadcast)
+  std::uint32_t hops{1};  // robots it went through, this one included
+  bool operator==(const Relay&) const = default;
+};
+
 using Body = std::variant<Announce, Bid, Award, Reply, Cancel, Ready, Start, Stop, Achieved, Failed, ReqnoChange,
-                          Yield, Status>;
+                          Yield, Status, Relay>;
 
 struct Message {
   std::uint32_t protocol_version{kProtocolVersion};

@@ -51,6 +51,10 @@ struct BeliefSnapshot {
   double curcs{std::numeric_limits<double>::infinity()};  // self's remaining consumable capacity
   double now{0.0};                  // simulated time of the snapshot, s (given, never read from a clock)
   const CostOracle* costs{nullptr}; // self's costs; required by every policy
+  // Robots believed failed still count as the team's for what it can staff: over a radio that
+  // does not reach across the arena, silence mostly means out of range (docs/allocation.md,
+  // Partial connectivity).
+  bool unheard_count{false};
   // Who is on the team and what each robot can do, as a number its owner changes whenever
   // `robots` gains or loses one or a robot's capabilities change (alive flags and tasks do not
   // count). A policy that kept state between calls then compares it instead of every robot's

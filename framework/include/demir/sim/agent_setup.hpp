@@ -29,8 +29,9 @@ DEMIR_API void load_tie_break(const RunConfig& config, PluginLoader& loader, Age
 
 // The setup of `robot`'s agent, standing at `start` (where the world placed it), in a world
 // whose Features::spatial is `spatial`, talking over a transport whose max_delivery_delay() is
-// `delivery_delay` s.
+// `delivery_delay` s and whose range() is `radio_range` m.
 DEMIR_API agent::AgentSetup make_agent_setup(const RunConfig& config, const AgentPlugins& plugins, const RobotSpec& robot,
-                                             const Pose2& start, bool spatial, double delivery_delay);
+                                             const Pose2& start, bool spatial, double delivery_delay,
+                                             double radio_range);
 
 }  // namespace demir::sim

@@ -16,7 +16,7 @@ class RemoteAgent final : public sim::AgentEndpoint {
   RemoteAgent(WorldServer& server, std::string robot) : server_(server), robot_(std::move(robot)) {}
 
   // Asks the agent to build itself standing at `start`; a refusal or no answer marks it dead.
-  void start(const Pose2& start, bool spatial, double delivery_delay, std::uint64_t seed);
+  void start(const agent::AgentSetup& setup);
 
   RobotCommand step(double now, double dt, const RobotState& state, agent::Outbox& out) override;
   void receive(double now, const agent::Inbox& inbox, agent::Outbox& out) override;

@@ -1,0 +1,83 @@
+// Partial connectivity (issue 14, item 3; docs/allocation.md): over a radio that does not reach
+// across the arena, robots relay what they hear, a robot heard again is readmitted, and a
+// coalition whose members cannot hear each other meets where its task is. Every run's events
+// keep the invariants (support/checked_run.hpp).
+#include "sim_fixture.hpp"
+#include "support/radio_conditions.hpp"
+
+#include <gtest/gtest.h>
+
+namespace demir::test {
+namespace {
+
+// Three robots in a row, 2 m apart, over a 2.5 m radio: r1 and r3 never hear each other
+// directly. r3 works 30 s where it stands; r1 and r2 have nothing to do and stay put.
+constexpr const char* kRowMission = R"(
+mission: {name: row}
+arena: {size: [6, 2], walls: false}
+tasks:
+  - {id: wait, type: work, reqcap: [slow], relinfo: {duration: 30, location: [5.0, 1.0]}}
+)";
+
+RunConfig row(int relay_hops) {
+  std::string cfg = R"(
+team:
+  - {id: r1, capabilities: [fast], start: {position: [1.0, 1.0], heading: 0}}
+  - {id: r2, capabilities: [fast], start: {position: [3.0, 1.0], heading: 0}}
+  - {id: r3, capabilities: [slow], start: {position: [5.0, 1.0], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 2.5}}
+time_limit: 40
+)";
+  if (relay_hops >= 0) cfg += "agent: {relay_hops: " + std::to_string(relay_hops) + "}\n";
+  return config_from("row" + std::to_string(relay_hops), cfg, kRowMission);
+}
+
+bool presumed(const sim::RunResult& r, const std::string& who, const std::string& by) {
+  for (const auto& e : of_type(r, "robot_presumed_failed"))
+    if (e.by == by && has(e.robots, who)) return true;
+  return false;
+}
+
+TEST(PartialConnectivity, RelayedKeepalivesKeepRobotsOutOfRangeOfEachOtherAlive) {
+  const auto r = run_checked(row(-1), {}, "row_relayed");  // relaying on by default: 2.5 m < 6.3 m
+  EXPECT_FALSE(presumed(r, "r3", "r1"));
+  EXPECT_FALSE(presumed(r, "r1", "r3"));
+  EXPECT_TRUE(r.achieved) << r.reason;
+}
+
+TEST(PartialConnectivity, WithoutRelayingRobotsOutOfRangePresumeEachOtherFailed) {
+  const auto r = run_checked(row(0), {}, "row_direct");
+  EXPECT_TRUE(presumed(r, "r3", "r1"));
+  EXPECT_TRUE(presumed(r, "r1", "r3"));
+  EXPECT_FALSE(presumed(r, "r2", "r1"));  // in range: heard directly
+}
+
+// warmup's four robots start in the arena's corners, 4 m apart; at half the 7.1 m diagonal
+// nobody hears anybody, and the two grippers must meet for clear_path and assemble.
+class HalfDiagonal : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(HalfDiagonal, WarmupIsAchievedByRobotsThatStartOutOfRangeOfEachOther) {
+  RadioConditions radio;
+  radio.range = 0.5;
+  auto cfg = on_radio(warmup(), radio);
+  cfg.seed = GetParam();
+  const auto r = run_checked(cfg, {}, "half_warmup_" + std::to_string(GetParam()));
+  EXPECT_TRUE(r.achieved) << "seed " << GetParam() << ": " << r.reason << " (" << r.tasks_achieved << " of "
+                          << r.tasks_total << ")";
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, HalfDiagonal, ::testing::Values(1u, 2u, 3u, 5273064u));
+
+TEST(PartialConnectivity, WithoutRelayingOrMeetingWarmupAtHalfTheDiagonalStalls) {
+  RadioConditions radio;
+  radio.range = 0.5;
+  auto cfg = on_radio(warmup(), radio);
+  cfg.agent.relay_hops = 0;
+  const auto r = run_checked(cfg, {}, "half_warmup_direct");
+  EXPECT_FALSE(r.achieved);
+  EXPECT_TRUE(of_type(r, "task_achieved", "clear_path").empty());  // the grippers never meet
+}
+
+}  // namespace
+}  // namespace demir::test

@@ -206,4 +206,48 @@ TEST(Contingency, SwitchMarginKeepsTheCurrentTask) {
   EXPECT_GT(r.completion_time, 90.0);
 }
 
+// The leader's Start is lost to r2, and the leader r1 crashes before r2's repeated Ready can get
+// it again; r3 had it and executes. When r2 and r3 presume r1 failed, r2 leads (lowest id) without
+// knowing the coalition had started: it must still say the coalition stopped before it regathers,
+// or the log keeps r2 and r3 in the first coalition (campaign seed 9, run2423: `exclusive` at the
+// regathered start and `short` at its achievement; run1972).
+TEST(Contingency, ANewLeaderThatMissedTheStartSaysTheCoalitionStopped) {
+  const auto cfg = config_from("missed_start", R"(
+team:
+  - {id: r1, capabilities: [arm]}
+  - {id: r2, capabilities: [arm]}
+  - {id: r3, capabilities: [arm]}
+  - {id: r4, capabilities: [arm]}
+world: abstract
+agent: {heartbeat_period: 1.0, failure_timeout: 5.0}
+time_step: 0.1
+time_limit: 200
+)",
+                               R"(
+mission: {name: missed_start}
+tasks:
+  - {id: lift, type: work, reqcap: [arm], reqno: 3, relinfo: {duration: 20}}
+)");
+  auto net = std::make_shared<ScriptedTransport>();
+  net->add({[](const Message& m, const std::string& to, double) { return is<protocol::Start>(m) && to == "r2"; },
+            ScriptedTransport::Action::drop, 0.0, 1});
+  auto opt = with(net);
+  opt.failures = {{"r1", 0.5}};
+  const auto r = run_checked(cfg, opt, "missed_start");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  // The scenario: r1 started {r1, r2, r3} before it failed, and r2 never heard that Start.
+  EXPECT_EQ(net->applied(), 1);
+  const auto started = of_type(r, "task_started", "lift");
+  ASSERT_GE(started.size(), 2u);
+  EXPECT_EQ(started.front().robots, (std::vector<std::string>{"r1", "r2", "r3"}));
+  EXPECT_LT(started.front().t, 0.5);
+  for (const auto& d : net->delivered_log())
+    EXPECT_FALSE(is<protocol::Start>(d.message) && d.to == "r2" && d.message.sender == "r1") << "r2 heard r1's Start";
+  // r2 says the first coalition stopped before the next one starts.
+  const auto stopped = of_type(r, "task_stopped", "lift");
+  ASSERT_FALSE(stopped.empty());
+  EXPECT_EQ(stopped.front().reason, "member lost: r1");
+  EXPECT_LE(stopped.front().t, started[1].t);
+}
+
 }  // namespace

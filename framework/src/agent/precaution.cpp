@@ -170,7 +170,9 @@ void Agent::lost_member(const std::string& robot, Outbox& out) {
     auto& opt = *slot;
     if (!opt || !contains(opt->members, robot)) continue;
     auto& c = *opt;
-    const bool was_started = c.started;
+    // Its lost leader may have started without our hearing the Start (lost): it starts once every
+    // member is ready, so it may have as soon as our Ready went out (campaign seed 9, run2423).
+    const bool was_started = c.started || (c.leader == robot && c.in_place);
     const auto before = c.members;
     c.members.erase(std::find(c.members.begin(), c.members.end(), robot));
     c.ready.erase(robot);

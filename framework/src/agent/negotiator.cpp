@@ -526,7 +526,10 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox
       beliefs_.mark_in_execution(t, *kept, b.precinfo.execution_cost, b.precinfo.estimated_achievement_time);
       beliefs_.set_commitment(beliefs_.snapshot().self, cur_ ? cur_->task : -1);
       // A kept member took the failed re-recruit's members from its Award: back to who stays.
-      if (auto* mine = commitment(t); mine && contains(*kept, id())) {
+      // Only our own leader's: a member that presumed our leader failed before we did re-recruits
+      // without it, and taking its list would drop the leader from ours before we presume it
+      // failed, so we never would and would wait on it for good (campaign seed 9, run1972).
+      if (auto* mine = commitment(t); mine && contains(*kept, id()) && mine->leader == from) {
         mine->members = *kept;
         if (mine->exec) mine->exec->set_coalition(*kept);
       }

@@ -250,4 +250,42 @@ tasks:
   EXPECT_LE(stopped.front().t, started[1].t);
 }
 
+// r1 achieves first; its Achieved is lost to r2, and r1 announces then (and takes) second, whose
+// predecessor is first, and fails before its next status would tell r2 about first. The announce
+// says first is achieved (r1 could only select second once it was): r2 must not do first again
+// (campaign seed 1, run5966: `final`).
+TEST(Contingency, AnAnnounceOfASuccessorTellsItsPredecessorsAchieved) {
+  const auto cfg = config_from("lost_predecessor", R"(
+team:
+  - {id: r1, capabilities: [arm]}
+  - {id: r2, capabilities: [arm]}
+world: abstract
+agent: {heartbeat_period: 1.0, failure_timeout: 5.0}
+time_step: 0.1
+time_limit: 200
+)",
+                               R"(
+mission: {name: lost_predecessor}
+tasks:
+  - {id: first, type: work, reqcap: [arm], relinfo: {duration: 2.45}}
+  - {id: second, type: work, reqcap: [arm], deps: [first], relinfo: {duration: 5}}
+)");
+  auto net = std::make_shared<ScriptedTransport>();
+  net->add({[](const Message& m, const std::string& to, double) { return is<protocol::Achieved>(m) && to == "r2"; },
+            ScriptedTransport::Action::drop, 0.0, 1});
+  auto opt = with(net);
+  opt.failures = {{"r1", 2.9}};
+  const auto r = run_checked(cfg, opt, "lost_predecessor");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  // The scenario: r1 achieved first and announced second before it failed, and r2 missed the Achieved.
+  EXPECT_EQ(net->applied(), 1);
+  const auto first = of_type(r, "task_achieved", "first");
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].robots, std::vector<std::string>{"r1"});
+  bool announced = false;
+  for (const auto& e : of_type(r, "auction_opened", "second")) announced = announced || (e.robots[0] == "r1" && e.t < 2.9);
+  EXPECT_TRUE(announced);
+  for (const auto& e : of_type(r, "task_started", "first")) EXPECT_EQ(e.robots, std::vector<std::string>{"r1"});
+}
+
 }  // namespace

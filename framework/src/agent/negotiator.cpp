@@ -158,6 +158,15 @@ void Agent::on_announce(const std::string& from, double sent, const protocol::An
     send(from, protocol::Achieved{a.task, {}}, out);
     return;
   }
+  // Its announcer selected t, and every policy selects among tasks whose predecessors it knows
+  // achieved: their Achieved may have been lost to us, and its sender failed before its statuses
+  // told us (campaign seed 1, run5966: t1 done again after t2 was announced).
+  for (const int p : beliefs_.mission().predecessors()[static_cast<std::size_t>(t)])
+    if (!beliefs_.achieved(p)) {
+      if (cur_ && cur_->exec && cur_->started && cur_->task == p) beliefs_.snapshot().curcs = cur_->exec->complete_share();
+      beliefs_.mark_achieved(p);
+      drop_task(p);
+    }
   auto& h = heard_[{from, a.auction}];
   const bool again = h.bid;  // a repeat of an announce it bid in: its bid may have been lost
   h.announce = a;

@@ -8,3 +8,8 @@ add_executable(test_invariants test_invariants.cpp)
 target_link_libraries(test_invariants PRIVATE demir_test_support GTest::gtest_main)
 demir_warnings(test_invariants)
 gtest_discover_tests(test_invariants)
+
+add_executable(test_run_windows test_run_windows.cpp)
+target_link_libraries(test_run_windows PRIVATE demir_test_support GTest::gtest_main)
+demir_warnings(test_run_windows)
+gtest_discover_tests(test_run_windows)

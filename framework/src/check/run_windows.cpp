@@ -28,7 +28,10 @@ InvariantOptions run_windows(const RunConfig& config, double delay) {
                                    : config.agent.failure_timeout;
   InvariantOptions o;
   o.detection_window = presumption + config.agent.heartbeat_period + delay + 2 * config.time_step;
-  o.credit_grace = delay;
+  // A member that said its share was done and then failed is credited once the others' done
+  // arrive: over a radio that loses, a lost one is repeated each heartbeat, for as long as the
+  // leader does not presume the failed member failed (campaign seed 9, run1842).
+  o.credit_grace = loses ? o.detection_window : delay;
   if (delay > 0 || loses || (radio && radio->duplicate > 0)) o.duplicate_window = std::max(o.duplicate_window, o.detection_window);
   return o;
 }

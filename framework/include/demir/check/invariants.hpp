@@ -36,7 +36,8 @@ struct InvariantOptions {
   // leader needs to presume the member failed: failure_timeout plus delivery and a tick).
   double detection_window{6.0};
   // s; a robot that fails this little before a task_achieved naming it may still be credited:
-  // its share was done and its confirmation in flight (the transport's worst delivery delay).
+  // its share was done and its confirmation in flight, or the leader still waited for another
+  // member's (run_windows: the delay, or over a radio that loses the detection window).
   double credit_grace{0.0};
 };
 

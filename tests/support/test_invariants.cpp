@@ -251,6 +251,14 @@ TEST(Invariants, AchievedTaskRestarted) {
 {"t":2,"type":"task_started","task":"a","robots":["r4"]}
 )"),
              "final", 3);
+  // Once: r4 drops the achieved task silently when it learns of it (its end is never logged),
+  // so its next task is no second violation (campaign seed 1, run252 and run5966: `exclusive`).
+  expect_one(f.check(R"({"t":0,"type":"task_started","task":"a","robots":["r1"]}
+{"t":1,"type":"task_achieved","task":"a","robots":["r1"]}
+{"t":2,"type":"task_started","task":"a","robots":["r4"]}
+{"t":3,"type":"task_started","task":"c","robots":["r4"]}
+)"),
+             "final", 3);
 }
 
 // Over a lossy radio a second coalition may still be at a task when the first achieves it; it

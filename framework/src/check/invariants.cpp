@@ -123,7 +123,11 @@ class Checker {
     if (task.achieved_line > 0 && type != "task_started" && type != "task_achieved" && leaving(task, robots)) return;
     if (task.achieved_line > 0) {
       fail("final", type + " for " + id + ", achieved already at line " + std::to_string(task.achieved_line));
-      if (type != "task_started") return;
+      // Such a start is checked but not kept: its end is never logged (its members drop the task
+      // silently once they learn it achieved, and the runner logs one achievement per task), so
+      // keeping its members in it would report each later start of theirs as `exclusive` too.
+      if (type == "task_started") start(id, task, robots, false);
+      return;
     }
     if (type == "task_started") return start(id, task, robots);
     if (type == "task_achieved") {
@@ -197,7 +201,7 @@ class Checker {
     violations_.push_back({line_, invariant, message});
   }
 
-  void start(const std::string& id, TaskRecord& task, const std::vector<std::string>& robots) {
+  void start(const std::string& id, TaskRecord& task, const std::vector<std::string>& robots, bool keep = true) {
     if (robots.empty()) return fail("format", "task_started for " + id + " names no robot");
     std::vector<std::string> missing;
     for (const auto& pid : task.deps) {
@@ -216,6 +220,7 @@ class Checker {
     for (const auto& r : unique)
       if (const auto* s = team_.find(r)) specs.push_back(s);
     check_slots(id, task, specs, static_cast<int>(unique.size()));
+    if (!keep) return;
 
     for (const auto& r : unique) in_[r] = id;
     auto& c = task.coalitions.emplace_back();

@@ -194,6 +194,15 @@ void Agent::on_announce(const std::string& from, double sent, const protocol::An
     send(from, protocol::Achieved{a.task, {}}, out);
     return;
   }
+  // Its announcer selected t, and every policy selects among tasks whose predecessors it knows
+  // achieved: their Achieved may have been lost to us, and its sender failed before its statuses
+  // told us (campaign seed 1, run5966: t1 done again after t2 was announced).
+  for (const int p : beliefs_.mission().predecessors()[static_cast<std::size_t>(t)])
+    if (!beliefs_.achieved(p)) {
+      if (cur_ && cur_->exec && cur_->started && cur_->task == p) beliefs_.snapshot().curcs = cur_->exec->complete_share();
+      beliefs_.mark_achieved(p);
+      drop_task(p);
+    }
   auto& h = heard_[{from, a.auction}];
   const bool again = h.bid;  // a repeat of an announce it bid in: its bid may have been lost
   h.announce = a;
@@ -562,7 +571,10 @@ void Agent::on_cancel(const std::string& from, const protocol::Cancel& c, Outbox
       beliefs_.mark_in_execution(t, *kept, b.precinfo.execution_cost, b.precinfo.estimated_achievement_time);
       beliefs_.set_commitment(beliefs_.snapshot().self, cur_ ? cur_->task : -1);
       // A kept member took the failed re-recruit's members from its Award: back to who stays.
-      if (auto* mine = commitment(t); mine && contains(*kept, id())) {
+      // Only our own leader's: a member that presumed our leader failed before we did re-recruits
+      // without it, and taking its list would drop the leader from ours before we presume it
+      // failed, so we never would and would wait on it for good (campaign seed 9, run1972).
+      if (auto* mine = commitment(t); mine && contains(*kept, id()) && mine->leader == from) {
         mine->members = *kept;
         if (mine->exec) mine->exec->set_coalition(*kept);
       }

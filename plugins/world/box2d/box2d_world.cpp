@@ -351,6 +351,9 @@ class Box2dWorld final : public demir::WorldModel {
     in.maxFraction = 1.0f;
     float best = 1.0f;
     for (b2Fixture* fx : near) {
+      // A ray cast from inside a shape misses it, and Box2D lets touching bodies overlap by its
+      // slop (about 5 mm): the sensor is pressed into what it touches, which reads 0, not range.
+      if (fx->TestPoint(in.p1)) return 0.0;
       b2RayCastOutput out;
       if (fx->RayCast(&out, in, 0)) best = std::min(best, out.fraction);
     }

@@ -174,6 +174,29 @@ TEST_F(WorldContract, ProximitySensorsSeeAWall) {
   EXPECT_NEAR(farthest, 0.1, 1e-6) << "sensors that see nothing read their range";
 }
 
+TEST_F(WorldContract, ProximitySensorsPressedAgainstARobotReadNearlyZero) {
+  // A robot driving into one that stands still: in contact, its front sensors touch the other's
+  // rim and read (almost) nothing between. Engines let touching bodies overlap by a few mm, and a
+  // ray cast from inside a shape may miss it: a robot blind to what it is pressed against
+  // pushes on for ever instead of steering round (campaign box2d runs, issue 14).
+  DEMIR_NEED_SPATIAL();
+  if (!features_.proximity || !features_.collisions) GTEST_SKIP() << "plugin has no IR proximity sensors or no collisions";
+  demir::Team team{{robot("a", Pose2{{2.0, 2.5}, 0.0}), robot("b", Pose2{{2.2, 2.5}, 0.0})}};
+  world_->setup(arena(), team, 1);
+  // Steps of 0.1 s, the campaign's time step: Box2D's overlap in contact is then its full slop.
+  for (int i = 0; i < 50; ++i) {
+    world_->command("a", drive(0.075, 0.0));
+    world_->step(0.1);
+  }
+  const auto s = world_->robot("a");
+  ASSERT_LT(demir::distance(s.pose.position, world_->robot("b").pose.position), 2 * kRadius + 0.002) << "a should be pressed against b";
+  for (std::size_t i = 0; i < s.proximity.size(); ++i) {
+    if (std::abs(demir::wrap_angle(s.proximity_angles[i])) < 0.3) {
+      EXPECT_LT(s.proximity[i], 0.01) << "front sensor at " << s.proximity_angles[i] << " rad, pressed against b";
+    }
+  }
+}
+
 TEST_F(WorldContract, GripperAttachesCarriesAndReleases) {
   DEMIR_NEED_SPATIAL();
   if (!features_.gripper) GTEST_SKIP() << "plugin has no gripper";

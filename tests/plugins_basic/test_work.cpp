@@ -67,6 +67,7 @@ TEST(Work, LocationsDurationAndDefaultCost) {
   EXPECT_FALSE(rig.type->start_location(task, flat));
   EXPECT_FALSE(rig.type->start_location(work_task("duration: 8"), spatial));
   EXPECT_THROW(rig.loader.create<demir::TaskType>("work", yaml("tolerance: 0")), demir::InputError);
+  EXPECT_THROW(rig.loader.create<demir::TaskType>("work", yaml("settle_time: 0")), demir::InputError);
 }
 
 TEST(Work, AchievedAfterItsDurationOnAbstract) {

@@ -3,7 +3,7 @@
 add_executable(demir_task_tests test_validation.cpp test_costs.cpp test_execution.cpp test_search.cpp)
 target_link_libraries(demir_task_tests PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(demir_task_tests)
-foreach(p IN ITEMS locate pickup deliver push clean_task inspect time_to_reach time_to_transport time_to_cover kinematic box2d ode)
+foreach(p IN ITEMS work locate pickup deliver push clean_task inspect time_to_reach time_to_transport time_to_cover kinematic box2d ode)
   if(TARGET ${p})
     add_dependencies(demir_task_tests ${p})
   endif()

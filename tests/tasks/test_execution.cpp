@@ -249,6 +249,63 @@ TEST_P(HeavyPushing, TheHeavyBoxMovesOnlyWithTwoPushingTogether) {
 }
 
 
+// `work` in a world where bodies collide (campaign box2d runs): a coalition cannot all stand
+// within the tolerance of one point, and a teammate left standing where the last task ended is
+// often in the straight line to the next. The campaign's time step (0.1 s) and speeds.
+class Gathering : public Execution {
+ protected:
+  demir::test::Driver campaign_driver(const demir::Scenario& sc, const demir::Team& team) {
+    // Wheels fast enough for 0.3 m/s, as the campaign raises them (0.3 / 0.0075 = 40 rad/s).
+    const std::string params = GetParam() == "kinematic" ? "{}" : "{max_wheel_speed: 40}";
+    auto w = loader_.create<demir::WorldModel>(GetParam(), yaml(params, "world.yaml"));
+    return demir::test::Driver(w, sc, team, 1, 0.1);
+  }
+  static demir::RobotSpec fast(const std::string& id, Pose2 start) {
+    auto r = robot(id, start);
+    r.max_speed = 0.3;
+    return r;
+  }
+};
+
+TEST_P(Gathering, ACoalitionOfThreeGathersRoundTheWorkLocation) {
+  demir::Scenario sc;
+  auto d = campaign_driver(sc, {{fast("a", {{1.0, 1.0}, 0.0}), fast("b", {{3.0, 1.2}, M_PI}), fast("c", {{2.0, 2.6}, -1.5})}});
+  const auto out = d.run(*type("work"), task("w", "work", "{duration: 2, location: [2.0, 1.5]}", 3), {"a", "b", "c"}, 60.0);
+  ASSERT_TRUE(out.all_achieved) << out.last.at("a").detail << " / " << out.last.at("b").detail << " / " << out.last.at("c").detail;
+  // Gathered soon after the slowest trip (about 1.5 m at 0.3 m/s), each within the room of three.
+  EXPECT_GT(out.gathered_at, 0.0);
+  EXPECT_LT(out.gathered_at, 10.0);
+  for (const auto* id : {"a", "b", "c"})
+    EXPECT_LE(demir::distance(d.world().robot(id).pose.position, {2.0, 1.5}), 0.02 + 2 * 3 * 0.035) << id;
+  if (!physical()) {  // bodies that do not collide all reach the point itself
+    for (const auto* id : {"a", "b", "c"}) EXPECT_LE(demir::distance(d.world().robot(id).pose.position, {2.0, 1.5}), 0.02) << id;
+  }
+}
+
+TEST_P(Gathering, ARobotAloneStillNeedsTheTolerance) {
+  // Alone, nothing of its own task stands at the location: a location nearer the wall than the
+  // robot's radius is still failed as stuck, not taken for "as close as it gets".
+  demir::Scenario sc;
+  auto d = campaign_driver(sc, {{fast("a", {{1.0, 1.0}, 0.0})}});
+  const auto out = d.run(*type("work", "stuck_time: 2"), task("w", "work", "{duration: 1, location: [4.99, 1.0]}"), {"a"}, 60.0);
+  ASSERT_TRUE(out.any_failed);
+  EXPECT_EQ(out.last.at("a").detail, "stuck on the way to the work location");
+}
+
+TEST_P(Gathering, ARobotGoesRoundATeammateStandingInTheWay) {
+  // b stands (idle, in no coalition) on the straight line from a to its location.
+  demir::Scenario sc;
+  auto d = campaign_driver(sc, {{fast("a", {{1.0, 1.0}, M_PI / 2}), fast("b", {{1.0, 1.4}, 0.0})}});
+  const auto out = d.run(*type("work"), task("w", "work", "{duration: 1, location: [1.0, 2.5]}"), {"a"}, 60.0);
+  ASSERT_TRUE(out.all_achieved) << out.last.at("a").detail;
+  EXPECT_LE(demir::distance(d.world().robot("a").pose.position, {1.0, 2.5}), 0.02);
+  EXPECT_LT(out.time, 20.0);
+  // Round it, not through it: b was not shoved out of the way.
+  EXPECT_LT(demir::distance(d.world().robot("b").pose.position, {1.0, 1.4}), 0.02) << d.world().robot("b").pose.position.transpose();
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, Gathering, ::testing::Values("kinematic", "box2d", "ode"));
+
 INSTANTIATE_TEST_SUITE_P(Worlds, Pushing, ::testing::Values("box2d", "ode"));
 INSTANTIATE_TEST_SUITE_P(Worlds, HeavyPushing, ::testing::Values("box2d"));
 INSTANTIATE_TEST_SUITE_P(Worlds, StalePushing, ::testing::Values("box2d"));

@@ -56,6 +56,10 @@ elif [[ $mode == ci ]]; then
   expect 0 "^all +200 " -- "$demir" campaign --runs 200 --seed 2026 --jobs 2 --max-tasks 4 --max-robots 4 \
     --worlds abstract,kinematic --radios ideal,range,loss,delay,mixed --out "$tmp/ci"
   [[ $(wc -l <"$tmp/ci/campaign.csv") == 201 ]] && ok || fail "campaign.csv has not 200 rows"
+  # box2d over the ideal radio without crashes: physics and task types alone. Coalitions that
+  # could not gather and robots blind to the teammate they pushed made 91 of these 200 fail.
+  expect 0 "^all +200 +200 +200 +0$" -- "$demir" campaign --runs 200 --seed 2026 --jobs 2 --max-tasks 4 --max-robots 4 \
+    --worlds box2d --radios ideal --failure-share 0 --out "$tmp/ci_box2d"
 else
   echo "unknown mode $mode"; exit 2
 fi

@@ -282,6 +282,19 @@ TEST_P(Gathering, ACoalitionOfThreeGathersRoundTheWorkLocation) {
   }
 }
 
+TEST_P(Gathering, AMemberTurningOnTheSpotIsNotTakenForHeldOff) {
+  // a starts within the room of two, 5 cm from the location and facing away: it turns round
+  // (about 1.1 s at the default wheel speed) without moving, which is not being held off.
+  demir::Scenario sc;
+  auto d = driver(sc, {{robot("a", {{1.95, 1.5}, M_PI}), robot("b", {{3.0, 1.5}, M_PI})}});
+  const auto out = d.run(*type("work", "settle_time: 0.5"), task("w", "work", "{duration: 1, location: [2.0, 1.5]}", 2), {"a", "b"}, 60.0);
+  ASSERT_TRUE(out.all_achieved) << out.last.at("a").detail << " / " << out.last.at("b").detail;
+  // It came to the point itself (b, arriving later, may push it off again where bodies collide).
+  double closest = 1e9;
+  for (const auto& tick : out.poses) closest = std::min(closest, demir::distance(tick.at("a").position, {2.0, 1.5}));
+  EXPECT_LE(closest, 0.02);
+}
+
 TEST_P(Gathering, ARobotAloneStillNeedsTheTolerance) {
   // Alone, nothing of its own task stands at the location: a location nearer the wall than the
   // robot's radius is still failed as stuck, not taken for "as close as it gets".

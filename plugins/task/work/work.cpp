@@ -96,12 +96,13 @@ class WorkExecution final : public demir::TaskExecution {
     return tolerance_ + others * 3.0 * ctx.spec().radius;
   }
 
-  // Within the coalition's room round the location and still for settle_time: as close as the
-  // bodies already there let it come (only a world where robots collide gets here).
+  // Within the coalition's room round the location and, driving at it, still for settle_time:
+  // as close as the bodies already there let it come (only a world where robots collide gets
+  // here; a robot turning on the spot is not held off, and goes on).
   bool settled(demir::ExecutionContext& ctx) {
     const auto& pos = ctx.state().pose.position;
     const bool near = (*spec_.location - pos).norm() <= gather_radius(ctx);
-    if (!settled_.update(pos, near && ctx.coalition().size() > 1, ctx.dt())) return false;
+    if (!settled_.update(pos, near && pressing_ && ctx.coalition().size() > 1, ctx.dt())) return false;
     ctx.command({});
     return true;
   }
@@ -125,6 +126,7 @@ class WorkExecution final : public demir::TaskExecution {
         avoid_.emplace(*spec_.location, std::nullopt, o);
       }
       ctx.command(avoid_->step(ctx.state()));
+      pressing_ = false;  // farther than the room: never settled here
       return false;
     }
     const double dt = ctx.dt() > 0.0 ? ctx.dt() : 1.0;
@@ -133,6 +135,7 @@ class WorkExecution final : public demir::TaskExecution {
     cmd.angular = error / dt;  // the world clamps it to what the body can do
     // Slow down on the last step so as not to overshoot; drive only when roughly aligned.
     if (std::abs(error) <= heading_tolerance_) cmd.linear = std::min(ctx.spec().max_speed, dist / dt) * std::cos(error);
+    pressing_ = cmd.linear > 0.0;
     ctx.command(cmd);
     return false;
   }
@@ -151,7 +154,8 @@ class WorkExecution final : public demir::TaskExecution {
   bool in_place_{false};
   bool check_place_{false};  // restored: in_place_ is the saver's
   demir::planning::StuckMonitor stuck_;
-  demir::planning::StuckMonitor settled_;  // still within the coalition's room
+  demir::planning::StuckMonitor settled_;  // still within the coalition's room, driving at it
+  bool pressing_{false};                   // the last command drove forward at the location
   std::optional<demir::control::GoToPose> avoid_;  // steering round what the IR sees
   double worked_{0.0};
 };

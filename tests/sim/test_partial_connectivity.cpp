@@ -69,14 +69,61 @@ TEST_P(HalfDiagonal, WarmupIsAchievedByRobotsThatStartOutOfRangeOfEachOther) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, HalfDiagonal, ::testing::Values(1u, 2u, 3u, 5273064u));
 
-TEST(PartialConnectivity, WithoutRelayingOrMeetingWarmupAtHalfTheDiagonalStalls) {
+// Without relaying the grippers still meet where clear_path is (before these rules warmup
+// stalled here at 2 of 6 tasks on every seed: nobody heard anybody after t = 5 s).
+TEST(PartialConnectivity, WithoutRelayingRobotsStillMeetAtTheTaskTheyCannotStaffFromWhereTheyStand) {
   RadioConditions radio;
   radio.range = 0.5;
   auto cfg = on_radio(warmup(), radio);
   cfg.agent.relay_hops = 0;
   const auto r = run_checked(cfg, {}, "half_warmup_direct");
-  EXPECT_FALSE(r.achieved);
-  EXPECT_TRUE(of_type(r, "task_achieved", "clear_path").empty());  // the grippers never meet
+  EXPECT_TRUE(r.achieved) << r.reason;
+  EXPECT_FALSE(of_type(r, "task_started", "clear_path").empty());
+}
+
+// Two robots, out of range of each other, one task for both: nobody to relay through.
+TEST(PartialConnectivity, TwoRobotsOutOfRangeMeetAtTheirTask) {
+  const auto cfg = config_from("pair", R"(
+team:
+  - {id: r1, capabilities: [gripper], start: {position: [0.5, 0.5], heading: 0}}
+  - {id: r2, capabilities: [gripper], start: {position: [4.5, 4.5], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 2.0}}
+time_limit: 300
+)",
+                               R"(
+mission: {name: pair}
+arena: {size: [5, 5]}
+tasks:
+  - {id: lift, type: work, reqcap: [gripper], reqno: 2, relinfo: {duration: 5, location: [2.5, 2.5]}}
+)");
+  const auto r = run_checked(cfg, {}, "pair");
+  EXPECT_TRUE(r.achieved) << r.reason;
+}
+
+// The partner is on its way but slow: the robot waiting at the task gives up after its travel
+// and 6 failure timeouts, backs off, and takes the task up again; they meet in the end.
+TEST(PartialConnectivity, ARobotWaitingInVainGivesUpBacksOffAndTriesAgain) {
+  const auto cfg = config_from("slow_pair", R"(
+team:
+  - {id: r1, capabilities: [gripper], start: {position: [0.5, 0.5], heading: 0}}
+  - {id: r2, capabilities: [gripper], max_speed: 0.02, start: {position: [4.5, 4.5], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 2.0}}
+time_limit: 900
+)",
+                               R"(
+mission: {name: slow_pair}
+arena: {size: [5, 5]}
+tasks:
+  - {id: lift, type: work, reqcap: [gripper], reqno: 2, relinfo: {duration: 5, location: [1.5, 1.5]}}
+)");
+  const auto r = run_checked(cfg, {}, "slow_pair");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  bool gave_up = false;
+  for (const auto& e : of_type(r, "auction_cancelled", "lift"))
+    gave_up |= e.reason == "no coalition came" && e.robots == std::vector<std::string>{"r1"};
+  EXPECT_TRUE(gave_up);
 }
 
 }  // namespace

@@ -57,7 +57,9 @@ Agent::Agent(AgentSetup setup)
       detector_(beliefs_.robot_count(), setup_.config.failure_timeout, keepalive_period(), path_delay()),
       rng_(seed_of(setup_.seed, setup_.spec.id)) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
-  beliefs_.snapshot().unheard_count = relayer_.on();
+  // A radio that does not reach across the arena: silence mostly means out of range, relayed or
+  // not (two robots have nobody to relay through, and still meet at their task).
+  beliefs_.snapshot().unheard_count = setup_.radio_range < setup_.mission->scenario.arena.norm();
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).
   periodic_status_ = setup_.config.periodic_statuses;
@@ -489,8 +491,8 @@ Agent::Commitment* Agent::commitment(int t) {
 // would bid from) can fill the task's slots now. An auction that cannot fill them only costs
 // every robot a round of messages, and on big teams these futile rounds dominate.
 //
-// When relaying, robots presumed failed count as free: over a short radio silence mostly means
-// out of range, and the task is staged for them (needs_unheard).
+// Over a radio that does not reach across the arena, robots presumed failed count as free:
+// silence mostly means out of range, and the task is staged for them (needs_unheard).
 bool Agent::staffable_now(int t) const {
   const auto& robots = beliefs_.snapshot().robots;
   std::vector<int> free;

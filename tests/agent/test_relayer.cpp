@@ -50,8 +50,9 @@ TEST(Relayer, OnByDefaultOnlyWhenTheRadioDoesNotReachAcrossTheArena) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(relay_hops(-1, 4, inf, 7.07), 0u);
   EXPECT_EQ(relay_hops(-1, 4, 8.0, 7.07), 0u);
-  EXPECT_EQ(relay_hops(-1, 4, 3.5, 7.07), 3u);    // a chain of the whole team
-  EXPECT_EQ(relay_hops(-1, 41, 3.5, 7.07), 16u);  // at most 16
+  EXPECT_EQ(relay_hops(-1, 4, 3.5, 7.07), 3u);    // every other robot of the team
+  EXPECT_EQ(relay_hops(-1, 41, 3.5, 7.07), 4u);   // a chain across the arena (3 hops) and one more
+  EXPECT_EQ(relay_hops(-1, 41, 0.1, 7.07), 16u);  // at most 16
   EXPECT_EQ(relay_hops(-1, 2, 1.0, 7.07), 0u);    // nobody to relay through
   EXPECT_EQ(relay_hops(0, 4, 3.5, 7.07), 0u);     // asked off
   EXPECT_EQ(relay_hops(5, 4, inf, 7.07), 5u);     // asked on

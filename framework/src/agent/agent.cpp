@@ -111,7 +111,7 @@ void Agent::send(const std::string& to, protocol::Body body, Outbox& out) {
   m.seq = ++seq_;
   m.time = now_;
   m.body = std::move(body);
-  if (const int r = to.empty() ? -1 : beliefs_.robot_index(to); r >= 0 && !relayer_.neighbour(r, now_)) {
+  if (const int r = to.empty() || !relayer_.on() ? -1 : beliefs_.robot_index(to); r >= 0 && !relayer_.neighbour(r, now_)) {
     // Not heard directly of late: out of range, maybe; every robot passes it on, addressed.
     send("", protocol::Relay{protocol::encode(m), to, 1}, out);
     return;
@@ -235,10 +235,10 @@ void Agent::receive(double now, const Inbox& inbox, Outbox& out) {
     if (r < 0 || !beliefs_.first_time(r, m.seq)) continue;  // not of this team, or a duplicate
     heard(r, now, m.cast, true);
     if (const auto* relay = std::get_if<protocol::Relay>(&m.body)) {
-      unwrap(*relay, out);
+      unwrap(*relay, r, out);
       continue;
     }
-    if (m.cast && relayer_.on())
+    if (m.cast && relayer_.on() && relay_helps(r, -1))
       if (auto relay = relayer_.pass_on(m, protocol::encode(m), "", 0, id(), now_)) send("", std::move(*relay), out);
     handle(m, *ids, out);
   }
@@ -265,7 +265,7 @@ void Agent::heard(int r, double at, std::uint64_t cast, bool direct) {
   }
 }
 
-void Agent::unwrap(const protocol::Relay& relay, Outbox& out) {
+void Agent::unwrap(const protocol::Relay& relay, int last_hop, Outbox& out) {
   auto d = protocol::decode(relay.message);
   if (!d.message || std::holds_alternative<protocol::Relay>(d.message->body)) return;  // relays never nest
   const auto& m = *d.message;
@@ -273,7 +273,8 @@ void Agent::unwrap(const protocol::Relay& relay, Outbox& out) {
   const int r = relay_ids_.sender;
   if (r < 0 || r == beliefs_.snapshot().self || m.time > now_ || !beliefs_.first_time(r, m.seq)) return;
   heard(r, m.time, 0, false);
-  if (auto next = relayer_.pass_on(m, relay.message, relay.to, relay.hops, id(), now_)) send("", std::move(*next), out);
+  if (relay_helps(last_hop, relay.to.empty() ? -1 : beliefs_.robot_index(relay.to)))
+    if (auto next = relayer_.pass_on(m, relay.message, relay.to, relay.hops, id(), now_)) send("", std::move(*next), out);
   if (relay.to.empty() || relay.to == id()) handle(m, relay_ids_, out);
 }
 
@@ -319,6 +320,29 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
 }
 
 // ---- timing -----------------------------------------------------------------------------
+
+// Flooding costs a copy per robot per message: on a 41-robot team over a 3.5 m radio (half a
+// 5 m arena's diagonal) every robot heard most others directly, and the relays were 40 times
+// the traffic. A robot passes a message on only when some robot (the addressee, if named) is
+// believed beyond 80 % of the range from the copy's sender and nearer to this one, or its
+// position is unknown; the margin covers robots that moved since their last status.
+bool Agent::relay_helps(int last_hop, int to) const {
+  const auto& from = beliefs_.news(last_hop);
+  if (!from.known_position || !std::isfinite(setup_.radio_range)) return true;
+  const double covered = 0.8 * setup_.radio_range;
+  const Vec2 here = state_.pose.position;
+  const auto misses = [&](int r) {
+    const auto& n = beliefs_.news(r);
+    if (!n.known_position) return true;
+    const double d = (n.position - from.position).norm();
+    return d > covered && (n.position - here).norm() < d;
+  };
+  if (to >= 0) return misses(to);
+  const int self = beliefs_.snapshot().self;
+  for (int r = 0; r < static_cast<int>(beliefs_.robot_count()); ++r)
+    if (r != self && r != last_hop && misses(r)) return true;
+  return false;
+}
 
 double Agent::round_trip() const { return protocol::round_trip(path_delay(), dt_); }
 

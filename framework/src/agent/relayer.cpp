@@ -1,6 +1,7 @@
 #include <demir/agent/relayer.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace demir::agent {
@@ -22,7 +23,10 @@ std::optional<protocol::Relay> Relayer::pass_on(const protocol::Message& message
 std::uint32_t relay_hops(int configured, std::size_t robots, double range, double diagonal) {
   if (configured >= 0) return static_cast<std::uint32_t>(configured);
   if (!(range < diagonal) || robots < 3) return 0;  // two robots out of range have nobody to relay
-  return static_cast<std::uint32_t>(std::min<std::size_t>(robots - 1, 16));
+  // Every hop adds a delivery delay to the timing windows (Agent::path_delay): no more than a
+  // chain across the arena needs, with one to spare for a detour.
+  const auto across = static_cast<std::size_t>(std::ceil(diagonal / range)) + 1;
+  return static_cast<std::uint32_t>(std::min<std::size_t>({robots - 1, across, 16}));
 }
 
 }  // namespace demir::agent

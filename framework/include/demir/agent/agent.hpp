@@ -149,7 +149,11 @@ class DEMIR_API Agent {
   // Robot r proves alive at `at` (s): directly heard now, or sent at `at` and relayed.
   void heard(int r, double at, std::uint64_t cast, bool direct);
   // A relayed message: passed on (Relayer) and, when for us, handled as if heard from its sender.
-  void unwrap(const protocol::Relay& relay, Outbox& out);
+  // `last_hop`: the robot whose copy brought it.
+  void unwrap(const protocol::Relay& relay, int last_hop, Outbox& out);
+  // Whether a copy from here may reach a robot that the copy from `last_hop` did not (or the
+  // addressee `to`, when one is named): by the positions last heard.
+  [[nodiscard]] bool relay_helps(int last_hop, int to) const;
   void on_announce(const std::string& from, double sent, const protocol::Announce& a, const MessageIds& ids, Outbox& out);
   void on_bid(const std::string& from, const protocol::Bid& b, Outbox& out);
   void on_join_request(const std::string& from, const protocol::Bid& b, Outbox& out);  // a Bid with auction 0

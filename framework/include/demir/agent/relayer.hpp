@@ -45,7 +45,8 @@ class Relayer {
 
 // The hop limit of agent.relay_hops (-1: unset) for a team of `robots` over a radio reaching
 // `range` m in an arena whose diagonal is `diagonal` m: unset, relaying is on only when the range
-// is shorter than the diagonal, with as many hops as a chain of the whole team needs (at most 16).
+// is shorter than the diagonal, with as many hops as a chain across the arena needs plus one
+// (⌈diagonal / range⌉ + 1), no more than the team has robots to pass through, at most 16.
 [[nodiscard]] std::uint32_t relay_hops(int configured, std::size_t robots, double range, double diagonal);
 
 }  // namespace demir::agent

@@ -322,8 +322,8 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
 // ---- timing -----------------------------------------------------------------------------
 
 // Flooding costs a copy per robot per message: on a 41-robot team over a 3.5 m radio (half a
-// 5 m arena's diagonal) every robot heard most others directly, and the relays were 40 times
-// the traffic. A robot passes a message on only when some robot (the addressee, if named) is
+// 5 m arena's diagonal) every robot heard most others directly, and plain flooding sent 18
+// times the messages of this rule (docs/allocation.md, Partial connectivity). A robot passes a message on only when some robot (the addressee, if named) is
 // believed beyond 80 % of the range from the copy's sender and nearer to this one, or its
 // position is unknown; the margin covers robots that moved since their last status.
 bool Agent::relay_helps(int last_hop, int to) const {

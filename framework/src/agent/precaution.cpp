@@ -154,11 +154,15 @@ void Agent::check_timeouts(Outbox& out) {
     dirty_ = true;
     for (auto it = heard_.begin(); it != heard_.end();)
       it = it->second.auctioneer == who ? heard_.erase(it) : std::next(it);
-    // Its bids are void; an award it never answered counts as declined.
+    // Its bids are void; an award it never answered counts as declined. A member kept by our
+    // re-recruit is kept no more, and its acceptance is void (it never comes to the task): a
+    // re-recruit opened for one lost member still kept another lost in the same check, so the
+    // coalition formed with the dead robot in it and waited on it for good (campaign seed 1, run9882).
     std::vector<std::uint64_t> unanswered;
     for (auto& [aid, a] : auctions_) {
       a.bids.erase(who);
-      if (a.awarding && contains(a.members, who) && !a.accepted.count(who)) unanswered.push_back(aid);
+      std::erase(a.keep, who);
+      if (a.awarding && contains(a.members, who)) a.accepted.erase(who), unanswered.push_back(aid);
     }
     for (auto aid : unanswered)
       on_reply(who, protocol::Reply{task(auctions_.at(aid).task).id, aid, id(), false, "presumed failed"}, out);

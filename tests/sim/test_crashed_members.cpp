@@ -9,6 +9,50 @@ using namespace demir::test;
 
 namespace {
 
+// Run1468: r1 dies in t3's coalition {r1, r2}, leaving r2 alone there; r3 then awards r2 t2
+// (t2 needs both survivors). r2 queued t2 behind t3, which waited for r3: neither ever started.
+// A leader alone in a coalition that needs more now leaves its task for the award.
+TEST(CrashedMembers, ALeaderLeftAloneLeavesItsTaskForAnAwardThatNeedsIt) {
+  const auto cfg = config_from("lone_leader", R"(
+team:
+  - {id: r1, capabilities: [gripper], capacity: 9.1, max_speed: 0.23}
+  - {id: r2, capabilities: [gripper], max_speed: 0.18}
+  - {id: r3, capabilities: [camera, gripper], max_speed: 0.3}
+world: abstract
+transport: ideal
+seed: 306050357
+time_step: 0.1
+time_limit: 97.4
+)",
+                               R"(
+mission: {name: lone_leader}
+arena: {size: [3.8, 2.6], walls: true}
+tasks:
+  - {id: t1, type: work, reqno: 2, relinfo: {duration: 7.5, location: [0.79, 1.44]}}
+  - id: t2
+    type: work
+    slots:
+      - {capabilities: [gripper], count: 1}
+      - {capabilities: [camera], count: 1}
+    relinfo: {duration: 7.5, location: [1.56, 1.02]}
+  - {id: t3, type: work, reqno: 2, deps: [t1], relinfo: {duration: 3.6, location: [2.07, 1.23]}}
+)");
+  sim::RunOptions opt;
+  opt.failures = {{"r1", 10.1}};
+  const auto r = run_checked(cfg, opt, "lone_leader");
+  ASSERT_TRUE(r.achieved) << r.reason;
+  // The path taken: r2 held t3 alone and left it for t2.
+  const auto left = of_type(r, "yielded", "t3");
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].robots, std::vector<std::string>{"r2"});
+  EXPECT_EQ(left[0].for_task, "t2");
+  for (const std::string t : {"t2", "t3"}) {
+    const auto done = of_type(r, "task_achieved", t);
+    ASSERT_EQ(done.size(), 1u) << t;
+    EXPECT_EQ(done[0].robots, (std::vector<std::string>{"r2", "r3"})) << t;
+  }
+}
+
 // Run9882: t1's coalition {r1, r2, r3} loses r3 and r2; r1 presumes both failed in one check.
 // Its re-recruit for the first still kept the second, so the coalition formed again with a dead
 // member, {r1, r3, r4}, and waited for it for good.

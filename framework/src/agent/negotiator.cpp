@@ -29,6 +29,14 @@ bool better(const Rank& a, const Rank& b) {
   if (a.cost != b.cost) return a.cost < b.cost;
   return a.auctioneer < b.auctioneer;
 }
+// A leader left alone in a coalition that needs more (its members were lost and its re-recruit
+// found nobody), not staged: nobody waits on it, so it is as free as an idle robot. Queued
+// behind that task instead, an award waited for good when the robots the task needs were the
+// ones waiting for it (campaign seed 1, run1468, run2619, run8363).
+template <class C>
+bool alone_short(const C& c, const std::string& self, int reqno) {
+  return c.leader == self && c.members.size() == 1 && !c.started && reqno > 1 && !std::isfinite(c.staged_until);
+}
 }  // namespace
 
 void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
@@ -287,11 +295,14 @@ void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& ou
   if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
   if (cur_ && cur_->task == t) return;
   if (cur_ && cur_->members.size() > 1) return;  // leaving a coalition would stall it
-  const double c = my_cost(t);
+  // Alone and short: it would leave its task for this one, from where it stands.
+  const bool alone = cur_ && alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno);
+  double c = my_cost(t);
+  if (alone && std::isfinite(c)) c = barred_now(t) ? kInf : cost_from(t, state_.pose);
   if (!std::isfinite(c)) return;
   if (!h.bid) emit({.type = "bid", .task = h.announce.task, .robots = {id()}, .cost = c, .auctioneer = auctioneer}, out);
   h.bid = true;
-  send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value()}, out);
+  send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value() && !alone}, out);
 }
 
 // Algorithm 3's "join the coalition": bid in its open re-recruit if there is one (its announce
@@ -461,11 +472,20 @@ void Agent::resolve_awards(Outbox& out) {
     if (setup_.tie_break ? setup_.tie_break->wins(claim(fresh[i]), claim(fresh[best]))
                          : fresh[i].second.cost < fresh[best].second.cost)
       best = i;
+  const bool alone = cur_ && !next_ && alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno);
   const bool can_take = !auctions_.empty() ? false : (!cur_ || (!next_ && cur_->members.size() <= 1));
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     const auto& [from, a] = fresh[i];
     if (i == best && can_take) {
       const int t = beliefs_.task_index(a.task);
+      if (alone) {
+        // It leaves the task it held alone (its bid was from where it stands): open again.
+        const int old = cur_->task;
+        emit({.type = "yielded", .task = task(old).id, .robots = {id()}, .for_task = a.task}, out);
+        send("", protocol::Stop{task(old).id, {id()}, "left for " + a.task}, out);
+        drop_task(old);
+        beliefs_.mark_open(old);
+      }
       commit(t, from, a.auction, a.members, a.cost, cur_.has_value());
       reply(from, a, true, "");
     } else {

@@ -1,5 +1,4 @@
-// Coalitions that lose members to crashes, through the real runner (abstract world, ideal
-// radio): the survivors must still achieve what they can staff (docs/allocation.md, Coalition
+// Coalitions that lose members to crashes, through the real runner (abstract world): the survivors must still achieve what they can staff (docs/allocation.md, Coalition
 // repair). Both cases come from `demir campaign --runs 10000 --seed 1`, which ran them to the
 // time limit, their campaign bound.
 #include "sim_fixture.hpp"
@@ -86,6 +85,56 @@ tasks:
   const auto done = of_type(r, "task_achieved", "t1");
   ASSERT_EQ(done.size(), 1u);
   EXPECT_EQ(done[0].robots, (std::vector<std::string>{"r1", "r4", "r5"}));
+}
+
+// Run7124, over a radio that delays (1 s + 0.22 s jitter, auctions open for seconds): r1 and r2
+// die; r3 is left alone in t1's coalition (t1 needs r3, r4 and r5), and t3 needs all three too.
+// r3 re-recruited t1 every heartbeat and so was bound to its own auction whenever r4's or r5's
+// announce of t3 came: neither task was staffed before the time limit. Alone, it now gives way.
+TEST(CrashedMembers, ALeaderLeftAloneGivesWayToAnAuctionThatNeedsIt) {
+  const auto cfg = config_from("alone_gives_way", R"(
+team:
+  - {id: r1, capabilities: [gripper], capacity: 28.4, max_speed: 0.34}
+  - {id: r2, capabilities: [gripper, laser], capacity: 9.1, max_speed: 0.41}
+  - {id: r3, capabilities: [camera, gripper, laser], max_speed: 0.35}
+  - {id: r4, capabilities: [], max_speed: 0.4}
+  - {id: r5, capabilities: [laser], max_speed: 0.24}
+world: abstract
+transport:
+  id: zmq_radio
+  params: {range: 0, loss: 0, latency: 1, jitter: 0.22, duplicate: 0}
+seed: 1092807086
+time_step: 0.1
+time_limit: 158.4
+)",
+                               R"(
+mission: {name: alone_gives_way}
+arena: {size: [3.5, 2.2], walls: true}
+tasks:
+  - {id: t1, type: work, reqno: 3, relinfo: {duration: 5.4, location: [1.82, 0.47]}}
+  - {id: t2, type: work, reqno: 1, relinfo: {duration: 7.7, location: [3.01, 1.72]}}
+  - id: t3
+    type: work
+    slots:
+      - {capabilities: [], count: 1}
+      - {capabilities: [], count: 2}
+    deps: [t2]
+    relinfo: {duration: 4.6, location: [1.82, 1.73]}
+  - {id: t4, type: work, reqno: 3, deps: [t2, t3], reqcs: 9.3, relinfo: {duration: 2, location: [2.72, 0.98]}}
+)");
+  sim::RunOptions opt;
+  opt.failures = {{"r2", 1.3}, {"r1", 5.2}};
+  const auto r = run_checked(cfg, opt, "alone_gives_way");
+  ASSERT_TRUE(r.achieved) << r.reason;
+  bool gave_way = false;
+  for (const auto& e : of_type(r, "auction_cancelled", "t1"))
+    gave_way = gave_way || (e.robots == std::vector<std::string>{"r3"} && e.reason == "gave way to t3");
+  EXPECT_TRUE(gave_way) << "r3 never withdrew its re-recruit of t1";
+  for (const std::string t : {"t1", "t3", "t4"}) {
+    const auto done = of_type(r, "task_achieved", t);
+    ASSERT_EQ(done.size(), 1u) << t;
+    EXPECT_EQ(done[0].robots, (std::vector<std::string>{"r3", "r4", "r5"})) << t;
+  }
 }
 
 }  // namespace

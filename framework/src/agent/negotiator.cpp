@@ -29,6 +29,14 @@ bool better(const Rank& a, const Rank& b) {
   if (a.cost != b.cost) return a.cost < b.cost;
   return a.auctioneer < b.auctioneer;
 }
+// A leader left alone in a coalition that needs more (its members were lost and its re-recruit
+// found nobody), not staged: nobody waits on it, so it is as free as an idle robot. Queued
+// behind that task instead, an award waited for good when the robots the task needs were the
+// ones waiting for it (campaign seed 1, run1468, run2619, run8363).
+template <class C>
+bool alone_short(const C& c, const std::string& self, int reqno) {
+  return c.leader == self && c.members.size() == 1 && !c.started && reqno > 1 && !std::isfinite(c.staged_until);
+}
 }  // namespace
 
 void Agent::open_auction(int t, std::vector<std::string> keep, Outbox& out) {
@@ -249,6 +257,24 @@ void Agent::on_announce(const std::string& from, double sent, const protocol::An
   // the best goes on, so a bid in any other would be wasted; bid in the best one heard.
   if (const auto b = round_best_.find(a.task); b != round_best_.end() && b->second != std::pair{from, a.auction})
     return;
+  // Alone and short (alone_short), re-recruiting: nobody waits on that auction, while this one
+  // may need this robot. Over a radio that delays, auction windows last seconds and the
+  // re-recruit is repeated each heartbeat, so the robot was nearly always bound to it and never
+  // bid: two tasks each waiting for the other's robots, to the time limit (campaign seed 1,
+  // run7124, run3173, run9665). It withdraws, and does not re-recruit until this auction has
+  // ended. Not for another robot alone: two would give way to each other.
+  if (cur_ && !next_ && cur_->task != t && a.members.size() != 1 &&
+      alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno) && suitable(beliefs_.snapshot().self, t) &&
+      beliefs_.predecessors_achieved(t) && std::isfinite(my_cost(t))) {
+    std::vector<std::uint64_t> mine;
+    for (const auto& [aid, own] : auctions_)
+      if (own.task == cur_->task && !own.awarding) mine.push_back(aid);
+    if (!mine.empty() && mine.size() == auctions_.size()) {
+      for (const auto aid : mine) cancel_auction(aid, "gave way to " + a.task, out);
+      auto& retry = retry_after_[cur_->task];
+      retry = std::max(retry, std::max(now_, a.deadline) + round_trip());
+    }
+  }
   maybe_bid(from, h, out, again);
 }
 
@@ -287,11 +313,14 @@ void Agent::maybe_bid(const std::string& auctioneer, HeardAuction& h, Outbox& ou
   if (!auctions_.empty() || next_) return;      // an auctioneer is bound to its own intention
   if (cur_ && cur_->task == t) return;
   if (cur_ && cur_->members.size() > 1) return;  // leaving a coalition would stall it
-  const double c = my_cost(t);
+  // Alone and short: it would leave its task for this one, from where it stands.
+  const bool alone = cur_ && alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno);
+  double c = my_cost(t);
+  if (alone && std::isfinite(c)) c = barred_now(t) ? kInf : cost_from(t, state_.pose);
   if (!std::isfinite(c)) return;
   if (!h.bid) emit({.type = "bid", .task = h.announce.task, .robots = {id()}, .cost = c, .auctioneer = auctioneer}, out);
   h.bid = true;
-  send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value()}, out);
+  send(auctioneer, protocol::Bid{h.announce.task, h.announce.auction, auctioneer, c, cur_.has_value() && !alone}, out);
 }
 
 // Algorithm 3's "join the coalition": bid in its open re-recruit if there is one (its announce
@@ -461,11 +490,20 @@ void Agent::resolve_awards(Outbox& out) {
     if (setup_.tie_break ? setup_.tie_break->wins(claim(fresh[i]), claim(fresh[best]))
                          : fresh[i].second.cost < fresh[best].second.cost)
       best = i;
+  const bool alone = cur_ && !next_ && alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno);
   const bool can_take = !auctions_.empty() ? false : (!cur_ || (!next_ && cur_->members.size() <= 1));
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     const auto& [from, a] = fresh[i];
     if (i == best && can_take) {
       const int t = beliefs_.task_index(a.task);
+      if (alone) {
+        // It leaves the task it held alone (its bid was from where it stands): open again.
+        const int old = cur_->task;
+        emit({.type = "yielded", .task = task(old).id, .robots = {id()}, .for_task = a.task}, out);
+        send("", protocol::Stop{task(old).id, {id()}, "left for " + a.task}, out);
+        drop_task(old);
+        beliefs_.mark_open(old);
+      }
       commit(t, from, a.auction, a.members, a.cost, cur_.has_value());
       reply(from, a, true, "");
     } else {

@@ -79,5 +79,27 @@ TEST(PartialConnectivity, WithoutRelayingOrMeetingWarmupAtHalfTheDiagonalStalls)
   EXPECT_TRUE(of_type(r, "task_achieved", "clear_path").empty());  // the grippers never meet
 }
 
+// Two robots out of range of each other have nobody to relay through (relay_hops() is 0), but
+// they must still meet at the task that needs both: before, each presumed the other failed at
+// t = 5 s and neither selected the task again (campaign seed 1, run6169: time limit).
+TEST(PartialConnectivity, TwoRobotsOutOfRangeWithNobodyToRelayMeetAtTheirTask) {
+  const auto cfg = config_from("pair_apart", R"(
+team:
+  - {id: r1, capabilities: [a], max_speed: 0.34, start: {position: [0.3, 0.3], heading: 0}}
+  - {id: r2, capabilities: [b], max_speed: 0.3, start: {position: [3.1, 2.6], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 1.5}}
+time_limit: 60
+)",
+                               R"(
+mission: {name: pair_apart}
+arena: {size: [3.4, 2.9], walls: true}
+tasks:
+  - {id: t1, type: work, reqno: 2, relinfo: {duration: 5, location: [1.7, 1.45]}}
+)");
+  const auto r = run_checked(cfg, {}, "pair_apart");
+  EXPECT_TRUE(r.achieved) << r.reason;
+}
+
 }  // namespace
 }  // namespace demir::test

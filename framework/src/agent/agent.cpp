@@ -57,7 +57,12 @@ Agent::Agent(AgentSetup setup)
       detector_(beliefs_.robot_count(), setup_.config.failure_timeout, keepalive_period(), path_delay()),
       rng_(seed_of(setup_.seed, setup_.spec.id)) {
   if (setup_.spec.start) state_.pose = *setup_.spec.start;
-  beliefs_.snapshot().unheard_count = relayer_.on();
+  // Unheard robots count for staffing over a short radio even when nobody relays: two robots out
+  // of range of each other (relay_hops() is 0 for them) must still meet at their task, or neither
+  // ever selects it again once each presumed the other failed (campaign seed 1, run6169).
+  // `relay_hops: 0` set by hand keeps both off.
+  beliefs_.snapshot().unheard_count =
+      relayer_.on() || (setup_.config.relay_hops < 0 && setup_.radio_range < setup_.mission->scenario.arena.norm());
   // Traffic rules (docs/allocation.md): delta statuses by default (periodic ones stay available
   // for comparison); deferred announces on request (they change who auctions on cost ties).
   periodic_status_ = setup_.config.periodic_statuses;

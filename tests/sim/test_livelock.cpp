@@ -146,4 +146,37 @@ TEST(Livelock, TheBoundsAreReadAndCheckedFromTheRunConfig) {
   }
 }
 
+// Two robots that each need the other for the task each selected, over a radio with about 1 s
+// of latency: each auction lasts a round trip (2.7 s), each bound its auctioneer, and the retry
+// after "could not fill slots" (0.5-1.5 s) always came before the other's announce could reach
+// an idle robot, or a robot that had bid opened its own auction and declined the Award. Neither
+// coalition ever formed (campaign seed 1, run1459: time limit at 187.5 s with 1 of 3 tasks).
+TEST(Livelock, TwoRobotsThatEachNeedTheOtherOverASlowRadioFormTheirCoalitions) {
+  const auto cfg = config_from("slow_pair", R"(
+team:
+  - {id: r1, capabilities: [], max_speed: 0.27}
+  - {id: r2, capabilities: [gripper], max_speed: 0.33}
+world: kinematic
+transport: {id: zmq_radio, params: {latency: 0.76, jitter: 0.49}}
+seed: 1160845892
+time_limit: 187.5
+)",
+                               R"(
+mission: {name: slow_pair}
+arena: {size: [3, 2.6], walls: true}
+tasks:
+  - {id: t1, type: work, reqno: 1, relinfo: {duration: 1.2, location: [1.19, 1.85]}}
+  - id: t2
+    type: work
+    slots: [{capabilities: [gripper], count: 1}, {capabilities: [], count: 1}]
+    relinfo: {duration: 2.1, location: [1.2, 0.76]}
+  - id: t3
+    type: work
+    slots: [{capabilities: [], count: 1}, {capabilities: [gripper], count: 1}]
+    relinfo: {duration: 3.8, location: [1.43, 1.98]}
+)");
+  const auto r = run_checked(cfg, {}, "slow_pair");
+  EXPECT_TRUE(r.achieved) << r.reason << " (" << r.tasks_achieved << " of " << r.tasks_total << ")";
+}
+
 }  // namespace

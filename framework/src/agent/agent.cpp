@@ -103,7 +103,11 @@ Agent::Agent(AgentSetup setup)
 Agent::~Agent() = default;
 
 double Agent::retry_delay() {
-  return setup_.config.heartbeat_period * (0.5 + std::uniform_real_distribution<double>(0.0, 1.0)(rng_));
+  // Spread over more than an auction's window: over a radio that delays, robots that each need
+  // the other retried within one window of each other forever, each bound to its own auction
+  // (campaign seed 1, run753). With instant delivery the window is 0: a heartbeat, as before.
+  const double slot = setup_.config.heartbeat_period + auction_window();
+  return slot * (0.5 + std::uniform_real_distribution<double>(0.0, 1.0)(rng_));
 }
 
 std::string Agent::current_task() const { return cur_ ? task(cur_->task).id : std::string(); }
@@ -588,6 +592,15 @@ void Agent::decide(Outbox& out) {
   for (const auto& [key, h] : heard_)
     if (h.task == d.task) return;
   if (!staffable_now(d.task)) return;  // re-decided when beliefs change (a robot frees up)
+  // Our bid is out in another's auction that has not ended yet: an auction of our own would
+  // bind us, and we would decline the Award our bid asked for (campaign seed 1, run753: two
+  // robots that each needed the other, over a 1 s latency, never formed either coalition).
+  if (!cur_)
+    for (const auto& [key, h] : heard_)
+      if (h.bid && h.announce.deadline > 0 && now_ <= h.announce.deadline + path_delay() + dt_) {
+        dirty_ = true;
+        return;
+      }
   if (!cur_ && !(deferred_ == d.task && deferred_at_ < now_) && defers_announce(d.task)) {
     deferred_ = d.task, deferred_at_ = now_;
     return;

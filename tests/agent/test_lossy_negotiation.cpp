@@ -85,4 +85,29 @@ TEST(LossyRadio, ABidderAnswersARepeatedAnnounceWithItsBidAgainButLogsOneBid) {
 }
 
 }  // namespace
+// r3 auctions a (two robots) and leads [r1, r3]; r1 then presumes r3 failed during a loss burst
+// and says, in a Status sent after it accepted, that it holds a in a coalition of its own. It
+// never sends r3 its Ready: r3 counts it lost and regathers, instead of waiting on it for good
+// while r1 re-recruits a task r3 holds (campaign seed 1, run1158: 15 % loss, time limit).
+TEST(LossyRadio, ALeaderWhoseMemberSaysItHoldsTheTaskWithoutItRegathers) {
+  Fixture f(std::make_shared<Gpr>(), "greedy");
+  const auto opened = sent<Announce>(f.first);
+  ASSERT_EQ(opened.size(), 1u);
+  const Announce a = opened[0].second;
+  ASSERT_EQ(a.task, "a");
+  f.deliver({f.msg("r1", Bid{"a", a.auction, "r3", 6.0, false})}, 0.0);
+  agent::Outbox closed;
+  f.agent->quiet(0.0, closed);
+  ASSERT_EQ(sent<Award>(closed).size(), 1u);
+  ASSERT_EQ(sent<Award>(closed)[0].second.members, (std::vector<std::string>{"r1", "r3"}));
+  f.deliver({f.msg("r1", Reply{"a", a.auction, "r3", true, ""})}, 0.5);
+  Status s;
+  s.task = "a";
+  s.tasks.push_back(TaskInfo{"a", static_cast<int>(TaskState::in_execution), 10.0, 6.0, 2, {"r1"}});
+  const auto out = f.deliver({Message{kProtocolVersion, "r1", ++f.seq, 8.0, s, 1}}, 8.0);
+  const auto regather = sent<Announce>(out);
+  ASSERT_EQ(regather.size(), 1u) << "r3 must regather without r1";
+  EXPECT_EQ(regather[0].second.members, (std::vector<std::string>{"r3"}));
+}
+
 }  // namespace demir::test

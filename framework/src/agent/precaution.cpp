@@ -242,7 +242,11 @@ void Agent::on_status(const std::string& from, double sent, const protocol::Stat
   if (cur_ && cur_->leader == id() && contains(cur_->members, from) && !(t == cur_->task && member(beliefs_.snapshot().self))) {
     const double idle_after = std::isfinite(cur_->formed_at) ? cur_->formed_at + round_trip()
                                                              : cur_->since + round_trip() + detector_.timeout(ids.sender);
-    if (cur_->ready.count(from) || (t < 0 && sent > idle_after)) lost_member(from, out);
+    // Or, after it accepted our award here, it says it holds our task in a coalition without us:
+    // it presumed us failed and leads its own, which never sends us its Ready; each would wait on
+    // the other for good (campaign seed 1, run1158: 15 % loss, time limit).
+    const bool split = t == cur_->task && std::isfinite(cur_->formed_at) && sent > cur_->formed_at;
+    if (cur_->ready.count(from) || split || (t < 0 && sent > idle_after)) lost_member(from, out);
   }
   if (t < 0 || beliefs_.achieved(t) || ids.info < 0) return;
   const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];

@@ -81,26 +81,6 @@ TEST(PartialConnectivity, WithoutRelayingRobotsStillMeetAtTheTaskTheyCannotStaff
   EXPECT_FALSE(of_type(r, "task_started", "clear_path").empty());
 }
 
-// Two robots, out of range of each other, one task for both: nobody to relay through.
-TEST(PartialConnectivity, TwoRobotsOutOfRangeMeetAtTheirTask) {
-  const auto cfg = config_from("pair", R"(
-team:
-  - {id: r1, capabilities: [gripper], start: {position: [0.5, 0.5], heading: 0}}
-  - {id: r2, capabilities: [gripper], start: {position: [4.5, 4.5], heading: 0}}
-world: kinematic
-transport: {id: zmq_radio, params: {range: 2.0}}
-time_limit: 300
-)",
-                               R"(
-mission: {name: pair}
-arena: {size: [5, 5]}
-tasks:
-  - {id: lift, type: work, reqcap: [gripper], reqno: 2, relinfo: {duration: 5, location: [2.5, 2.5]}}
-)");
-  const auto r = run_checked(cfg, {}, "pair");
-  EXPECT_TRUE(r.achieved) << r.reason;
-}
-
 // The partner is on its way but slow: the robot waiting at the task gives up after its travel
 // and 6 failure timeouts, backs off, and takes the task up again; they meet in the end.
 TEST(PartialConnectivity, ARobotWaitingInVainGivesUpBacksOffAndTriesAgain) {
@@ -124,6 +104,28 @@ tasks:
   for (const auto& e : of_type(r, "auction_cancelled", "lift"))
     gave_up |= e.reason == "no coalition came" && e.robots == std::vector<std::string>{"r1"};
   EXPECT_TRUE(gave_up);
+}
+
+// Two robots out of range of each other have nobody to relay through (relay_hops() is 0), but
+// they must still meet at the task that needs both: before, each presumed the other failed at
+// t = 5 s and neither selected the task again (campaign seed 1, run6169: time limit).
+TEST(PartialConnectivity, TwoRobotsOutOfRangeWithNobodyToRelayMeetAtTheirTask) {
+  const auto cfg = config_from("pair_apart", R"(
+team:
+  - {id: r1, capabilities: [a], max_speed: 0.34, start: {position: [0.3, 0.3], heading: 0}}
+  - {id: r2, capabilities: [b], max_speed: 0.3, start: {position: [3.1, 2.6], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 1.5}}
+time_limit: 60
+)",
+                               R"(
+mission: {name: pair_apart}
+arena: {size: [3.4, 2.9], walls: true}
+tasks:
+  - {id: t1, type: work, reqno: 2, relinfo: {duration: 5, location: [1.7, 1.45]}}
+)");
+  const auto r = run_checked(cfg, {}, "pair_apart");
+  EXPECT_TRUE(r.achieved) << r.reason;
 }
 
 }  // namespace

@@ -90,8 +90,9 @@ tasks:
 // Run7124, over a radio that delays (1 s + 0.22 s jitter, auctions open for seconds): r1 and r2
 // die; r3 is left alone in t1's coalition (t1 needs r3, r4 and r5), and t3 needs all three too.
 // r3 re-recruited t1 every heartbeat and so was bound to its own auction whenever r4's or r5's
-// announce of t3 came: neither task was staffed before the time limit. Alone, it now gives way.
-TEST(CrashedMembers, ALeaderLeftAloneGivesWayToAnAuctionThatNeedsIt) {
+// announce of t3 came: neither task was staffed before the time limit. The retry that spans the
+// auction window and no own auction while a bid is out (Livelock) settle it.
+TEST(CrashedMembers, ALeaderLeftAloneAndAnAuctionThatNeedsItBothGetStaffedOverASlowRadio) {
   const auto cfg = config_from("alone_gives_way", R"(
 team:
   - {id: r1, capabilities: [gripper], capacity: 28.4, max_speed: 0.34}
@@ -126,10 +127,6 @@ tasks:
   opt.failures = {{"r2", 1.3}, {"r1", 5.2}};
   const auto r = run_checked(cfg, opt, "alone_gives_way");
   ASSERT_TRUE(r.achieved) << r.reason;
-  bool gave_way = false;
-  for (const auto& e : of_type(r, "auction_cancelled", "t1"))
-    gave_way = gave_way || (e.robots == std::vector<std::string>{"r3"} && e.reason == "gave way to t3");
-  EXPECT_TRUE(gave_way) << "r3 never withdrew its re-recruit of t1";
   for (const std::string t : {"t1", "t3", "t4"}) {
     const auto done = of_type(r, "task_achieved", t);
     ASSERT_EQ(done.size(), 1u) << t;

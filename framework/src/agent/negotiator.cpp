@@ -257,24 +257,6 @@ void Agent::on_announce(const std::string& from, double sent, const protocol::An
   // the best goes on, so a bid in any other would be wasted; bid in the best one heard.
   if (const auto b = round_best_.find(a.task); b != round_best_.end() && b->second != std::pair{from, a.auction})
     return;
-  // Alone and short (alone_short), re-recruiting: nobody waits on that auction, while this one
-  // may need this robot. Over a radio that delays, auction windows last seconds and the
-  // re-recruit is repeated each heartbeat, so the robot was nearly always bound to it and never
-  // bid: two tasks each waiting for the other's robots, to the time limit (campaign seed 1,
-  // run7124, run3173, run9665). It withdraws, and does not re-recruit until this auction has
-  // ended. Not for another robot alone: two would give way to each other.
-  if (cur_ && !next_ && cur_->task != t && a.members.size() != 1 &&
-      alone_short(*cur_, id(), beliefs_.task(cur_->task).reqno) && suitable(beliefs_.snapshot().self, t) &&
-      beliefs_.predecessors_achieved(t) && std::isfinite(my_cost(t))) {
-    std::vector<std::uint64_t> mine;
-    for (const auto& [aid, own] : auctions_)
-      if (own.task == cur_->task && !own.awarding) mine.push_back(aid);
-    if (!mine.empty() && mine.size() == auctions_.size()) {
-      for (const auto aid : mine) cancel_auction(aid, "gave way to " + a.task, out);
-      auto& retry = retry_after_[cur_->task];
-      retry = std::max(retry, std::max(now_, a.deadline) + round_trip());
-    }
-  }
   maybe_bid(from, h, out, again);
 }
 

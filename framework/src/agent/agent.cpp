@@ -310,12 +310,7 @@ void Agent::handle(const protocol::Message& m, const MessageIds& ids, Outbox& ou
         else if constexpr (std::is_same_v<T, Ready>) on_ready(from, b, out);
         else if constexpr (std::is_same_v<T, Start>) on_start(from, b, ids);
         else if constexpr (std::is_same_v<T, Stop>) on_stop(from, b);
-        else if constexpr (std::is_same_v<T, Achieved>) {
-          // A member's share ends with its coalition's task: its reqcs is spent.
-          if (cur_ && cur_->exec && cur_->started && cur_->task == ids.task)
-            beliefs_.snapshot().curcs = cur_->exec->complete_share();
-          on_achieved(ids);
-        }
+        else if constexpr (std::is_same_v<T, Achieved>) on_achieved(ids.task);
         else if constexpr (std::is_same_v<T, Failed>) on_failed(from, b);
         else if constexpr (std::is_same_v<T, ReqnoChange>) on_reqno(from, b, out);
         else if constexpr (std::is_same_v<T, Yield>) on_yield(from, b, out);

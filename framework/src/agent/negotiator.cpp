@@ -206,11 +206,7 @@ void Agent::on_announce(const std::string& from, double sent, const protocol::An
   // achieved: their Achieved may have been lost to us, and its sender failed before its statuses
   // told us (campaign seed 1, run5966: t1 done again after t2 was announced).
   for (const int p : beliefs_.mission().predecessors()[static_cast<std::size_t>(t)])
-    if (!beliefs_.achieved(p)) {
-      if (cur_ && cur_->exec && cur_->started && cur_->task == p) beliefs_.snapshot().curcs = cur_->exec->complete_share();
-      beliefs_.mark_achieved(p);
-      drop_task(p);
-    }
+    if (!beliefs_.achieved(p)) on_achieved(p);
   auto& h = heard_[{from, a.auction}];
   const bool again = h.bid;  // a repeat of an announce it bid in: its bid may have been lost
   h.announce = a;
@@ -740,9 +736,10 @@ void Agent::drop_task(int t) {
   dirty_ = true;
 }
 
-void Agent::on_achieved(const MessageIds& ids) {
-  const int t = ids.task;
+void Agent::on_achieved(int t) {
   if (t < 0) return;
+  // A member's share ends with its coalition's task: its reqcs is spent.
+  if (cur_ && cur_->exec && cur_->started && cur_->task == t) beliefs_.snapshot().curcs = cur_->exec->complete_share();
   beliefs_.mark_achieved(t);
   drop_task(t);
 }

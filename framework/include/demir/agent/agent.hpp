@@ -162,7 +162,7 @@ class DEMIR_API Agent {
   void on_cancel(const std::string& from, const protocol::Cancel& c, Outbox& out);
   void on_ready(const std::string& from, const protocol::Ready& r, Outbox& out);
   void on_start(const std::string& from, const protocol::Start& s, const MessageIds& ids);
-  void on_achieved(const MessageIds& ids);
+  void on_achieved(int task);  // learned achieved (an Achieved, or a successor's announce)
   void on_stop(const std::string& from, const protocol::Stop& s);
   void on_failed(const std::string& from, const protocol::Failed& f);
   void on_reqno(const std::string& from, const protocol::ReqnoChange& r, Outbox& out);

@@ -17,7 +17,7 @@ YAML
 refuses 2 "^cannot place robot 'r[0-9]+' without overlap" -- run "$tmp/crowded.yaml" --out "$tmp/o1" --quiet
 
 # A zmq_radio tcp endpoint that cannot be bound: an address of no interface here, and one that
-# is no address at all.
+# is no address at all, at the endpoint's line and column (tests/bad_inputs has validate say the same).
 for ep in tcp://10.255.255.1:5555 tcp://256.1.1.1:5555; do
   cat >"$tmp/radio.yaml" <<YAML
 name: radio
@@ -28,7 +28,7 @@ team: [{id: r1}]
 world: abstract
 transport: {id: zmq_radio, params: {endpoint: "$ep"}}
 YAML
-  refuses 2 "^transport 'zmq_radio': cannot open endpoint '$ep': " -- run "$tmp/radio.yaml" --out "$tmp/o2" --quiet
+  refuses 2 "^$tmp/radio.yaml:7:[0-9]+: cannot bind '$ep' on this machine: " -- run "$tmp/radio.yaml" --out "$tmp/o2" --quiet
 done
 
 # A generated team of 100 000 robots (ten generate entries at the limit of 10 000 each).

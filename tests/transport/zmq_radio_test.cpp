@@ -68,9 +68,10 @@ TEST(ZmqRadio, RefusesBadParams) {
   EXPECT_THROW(make(loader, "{endpoint: 'udp://x'}"), demir::InputError);
   EXPECT_THROW(make(loader, "{endpoint: 'inproc://x', mode: connect}"), demir::InputError);
   EXPECT_THROW(make(loader, "{ranje: 3}"), demir::InputError);
+  // An endpoint this machine cannot bind is refused with the parameters, where validate sees it.
+  EXPECT_THROW(make(loader, "{endpoint: 'tcp://256.1.1.1:1'}"), demir::InputError);
+  EXPECT_THROW(make(loader, "{endpoint: 'tcp://10.255.255.1:5555'}"), demir::InputError);
   Env env;
-  auto t = make(loader, "{endpoint: 'tcp://256.1.1.1:1'}");
-  EXPECT_THROW(t->open({"a"}, {"a"}, env, 1), demir::InputError);
   auto u = make(loader, "{}");
   u->open({"a", "b"}, {"a"}, env, 1);
   EXPECT_THROW(u->send({"b", "a", "b is not attached here"}), demir::InputError);

@@ -43,6 +43,22 @@ std::string unique_inproc() {
   return "inproc://demir-radio-" + std::to_string(n++);
 }
 
+// Why binding a tcp:// `endpoint` would fail here ("" when it would not): a trial bind of a
+// ZeroMQ socket, so that validate refuses an address of no interface of this machine, or a port
+// taken, with the same words as the run would. A tcp bind leaves nothing behind.
+std::string tcp_bind_refusal(const std::string& endpoint) {
+  if (endpoint.rfind("tcp://", 0) != 0) return "";
+  try {
+    zmq::context_t context(1);
+    zmq::socket_t trial(context, zmq::socket_type::router);
+    trial.set(zmq::sockopt::linger, 0);
+    trial.bind(endpoint);
+    return "";
+  } catch (const zmq::error_t& e) {
+    return "cannot bind '" + endpoint + "' on this machine: " + e.what();
+  }
+}
+
 class ZmqRadio final : public demir::Transport {
  public:
   static void validate_params(const demir::Params& params) { (void)ZmqRadio(params); }
@@ -64,7 +80,8 @@ class ZmqRadio final : public demir::Transport {
     if (!hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0)
       params.fail("endpoint", "an inproc:// endpoint only works within one transport; use tcp:// with 'mode: connect'");
     if (hosts_hub_)
-      if (const auto refusal = demir::comms::ipc_bind_refusal(endpoint_); !refusal.empty()) params.fail("endpoint", refusal);
+      for (const auto& refusal : {demir::comms::ipc_bind_refusal(endpoint_), tcp_bind_refusal(endpoint_)})
+        if (!refusal.empty()) params.fail("endpoint", refusal);
     private_wire_ = hosts_hub_ && endpoint_.rfind("inproc://", 0) == 0;
     timeout_ = params.number("timeout", 5.0, "s");
     if (timeout_ <= 0.0) params.fail("timeout", "'timeout' must be > 0 s");

@@ -4,7 +4,7 @@ set(sim_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_dir} NO_INSTALL)
 
 add_executable(test_sim test_end_to_end.cpp test_staffing_runs.cpp test_contingencies.cpp test_cli_run.cpp test_cancelled_auction.cpp test_join.cpp test_failures_config.cpp test_same_instant.cpp test_radio_grid.cpp test_failure_credit.cpp test_livelock.cpp
-  test_partial_connectivity.cpp test_crashed_members.cpp)
+  test_partial_connectivity.cpp test_crashed_members.cpp test_recorders.cpp)
 target_link_libraries(test_sim PRIVATE demir::demir demir_test_support GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_sim PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

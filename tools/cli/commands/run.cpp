@@ -2,6 +2,7 @@
 // Failures: the config's `failures:` list plus every --fail.
 // Exit status: 0 achieved, 3 not achieved (unachievable or time limit), 2 bad input.
 #include "command.hpp"
+#include "run_progress.hpp"
 #include "seed_flag.hpp"
 
 #include <demir/config/run_config.hpp>
@@ -63,7 +64,7 @@ std::function<int()> setup(CLI::App& app) {
     opt.out_dir = *out;
     opt.overwrite = *overwrite;
     opt.deterministic_summary = *deterministic;
-    opt.progress = !*quiet;
+    opt.progress = demir::cli::run_progress(*quiet);
     if (!(*traj >= 0)) throw demir::InputError("--trajectory-period must be >= 0");
     opt.trajectory_period = *traj;
     // The config's `failures:` first, then each --fail: flags add to the list (a robot named

@@ -5,6 +5,7 @@
 // "endpoint <EP>" on stdout once bound. Without CURVE, an endpoint other hosts can reach needs
 // --insecure. Exit status as `demir run`: 0 achieved, 3 not, 2 bad input.
 #include "command.hpp"
+#include "run_progress.hpp"
 #include "seed_flag.hpp"
 #include "world_flags.hpp"
 
@@ -58,7 +59,7 @@ std::function<int()> setup(CLI::App& app) {
     opt.out_dir = f->out;
     opt.overwrite = f->overwrite;
     opt.deterministic_summary = f->deterministic;
-    opt.progress = !f->quiet;
+    opt.progress = demir::cli::run_progress(f->quiet);
     opt.trajectory_period = f->traj;
     opt.agents = demir::distributed::remote_agents(server);
     // The config's `failures:` happen to the robots' bodies, which the world owns (as in demir run).

@@ -1,14 +1,19 @@
 #pragma once
 // The simulation runner: loads the run's plugins, owns the WorldModel, the Transport and one
 // Agent per robot, steps simulated time, runs message rounds until quiet before time advances,
-// injects failures, and writes events.jsonl, summary.json and trajectories.csv (docs/events.md).
+// injects failures, and records what happens (events.jsonl, summary.json and trajectories.csv:
+// docs/events.md). Its jobs are parts in framework/src/sim: MessageRounds, FailureSchedule,
+// StopRule, EventLog, TeamStats, the summary, and the recorders.
 #include <demir/agent/event.hpp>
 #include <demir/config/run_config.hpp>
 #include <demir/interfaces/transport.hpp>
 #include <demir/plugin/loader.hpp>
 #include <demir/sim/agent_endpoint.hpp>
+#include <demir/sim/recorder.hpp>
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,13 +26,23 @@ struct Failure {
   double at{0.0};  // s
 };
 
+// Where a run stands, for a progress display (RunOptions::progress).
+struct RunProgress {
+  double t{0.0};  // s, simulated
+  std::size_t tasks_achieved{0}, tasks_total{0};
+  std::uint64_t messages{0};
+  bool last{false};  // the run ends at this tick
+};
+
 struct RunOptions {
   std::filesystem::path out_dir;      // where the three files go; empty = write nothing
   bool overwrite{false};              // replace demir's files in a folder not marked as demir's (output_folder.hpp)
   std::vector<Failure> failures;
   double trajectory_period{0.5};      // s between trajectory rows (0 = every step)
   bool deterministic_summary{false};  // leave the wall-clock decision timings out of summary.json
-  bool progress{false};               // throttled progress line on stderr
+  // Called at most every 0.25 s of wall time and at the last tick; empty: no progress shown.
+  std::function<void(const RunProgress&)> progress;
+  std::vector<std::shared_ptr<Recorder>> recorders;  // fed besides the output folder's
   std::shared_ptr<Transport> transport;  // used instead of the configured one (scripted tests)
   int max_rounds{1000};               // message rounds per instant before the runner moves on
   AgentFactory agents;                // where each robot's agent lives; empty = LocalAgent here

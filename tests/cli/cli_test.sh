@@ -25,6 +25,16 @@ expect() {
 expect 0 "Subcommands:" -- "$demir" --help
 expect 0 "describe" -- "$demir" plugins --help
 expect 0 "^gpr +tie_break_rule +1\.0\.0" -- "$demir" plugins
+expect 0 "^time-to-transport +cost_function +1\.0\.0" -- "$demir" plugins
+# The columns line up whatever an id's length: every row's kind and version start where the
+# header's KIND and VERSION do.
+if "$demir" plugins 2>/dev/null | awk 'NR == 1 { k = index($0, "KIND"); v = index($0, "VERSION"); next }
+    /^[^ ]/ { if (substr($0, k - 1, 1) != " " || substr($0, k, 1) == " " || substr($0, v - 1, 1) != " " || substr($0, v, 1) !~ /[0-9]/) bad = 1 }
+    END { exit bad }'; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: demir plugins: columns do not line up"; "$demir" plugins | head -30; failures=$((failures + 1))
+fi
 expect 0 "\"id\": \"gpr\"" -- "$demir" plugins --json --kind tie_break_rule
 expect 0 "cost_epsilon: 1.0e-9" -- "$demir" plugins describe gpr
 expect 2 "no plugin with id 'gp'; did you mean 'gpr'\?" -- "$demir" plugins describe gp

@@ -56,14 +56,23 @@ std::function<int()> setup(CLI::App& app) {
       std::cout << out.dump(2) << "\n";
       return demir::cli::kOk;
     }
-    std::cout << std::left << std::setw(16) << "ID" << std::setw(16) << "KIND" << std::setw(9) << "VERSION"
-              << "DESCRIPTION\n";
+    // Columns as wide as their longest entry (and a space), whatever an id's length.
+    std::vector<const demir::PluginRecord*> shown;
+    std::size_t id_w = 2, kind_w = 4, version_w = 7;
     for (const auto& r : all) {
       if (!kind->empty() && r.kind != filter) continue;
-      std::cout << std::left << std::setw(16) << r.id << std::setw(16) << demir::plugin::to_string(r.kind)
-                << std::setw(9) << r.version << r.description << "\n"
-                << std::setw(41) << "" << r.file.string() << "\n";
+      shown.push_back(&r);
+      id_w = std::max(id_w, r.id.size());
+      kind_w = std::max(kind_w, std::string(demir::plugin::to_string(r.kind)).size());
+      version_w = std::max(version_w, r.version.size());
     }
+    const auto w = [](std::size_t n) { return static_cast<int>(n + 2); };
+    std::cout << std::left << std::setw(w(id_w)) << "ID" << std::setw(w(kind_w)) << "KIND" << std::setw(w(version_w))
+              << "VERSION" << "DESCRIPTION\n";
+    for (const auto* r : shown)
+      std::cout << std::left << std::setw(w(id_w)) << r->id << std::setw(w(kind_w)) << demir::plugin::to_string(r->kind)
+                << std::setw(w(version_w)) << r->version << r->description << "\n"
+                << std::setw(w(id_w) + w(kind_w) + w(version_w)) << "" << r->file.string() << "\n";
     if (*verbose) {
       std::cout << "\nsearch path:\n";
       for (const auto& p : loader.search_path()) std::cout << "  " << p.string() << "\n";

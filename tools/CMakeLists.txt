@@ -1,3 +1,5 @@
+# The libraries first; the demir command links what its subcommands call.
+add_subdirectory(distributed)  # demir world / agent / launch / keys
+add_subdirectory(campaign)     # demir campaign
+add_subdirectory(psplib)       # demir import psplib, demir bench psplib
 add_subdirectory(cli)
-add_subdirectory(distributed)  # after cli: it links the world/agent/launch commands into demir_cli
-add_subdirectory(campaign)     # after cli: it links `demir campaign`'s library into demir_cli

@@ -1,5 +1,5 @@
 add_executable(bench_allocation allocation_bench.cpp)
-target_link_libraries(bench_allocation PRIVATE demir::demir benchmark::benchmark_main)
+target_link_libraries(bench_allocation PRIVATE demir::demir demir_psplib benchmark::benchmark_main)
 target_compile_definitions(bench_allocation PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 demir_warnings(bench_allocation)
 add_dependencies(bench_allocation abstract work travel_time ideal gpr)

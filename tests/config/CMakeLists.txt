@@ -24,10 +24,10 @@ demir_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_MODE PRE_TEST)
 
 # `demir validate` end to end, against the real plugins of the build tree.
-add_test(NAME config.validate_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_test.sh
+add_test(NAME config.validate_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_validate_cli.sh
   $<TARGET_FILE:demir_cli> ${DEMIR_PLUGIN_BUILD_DIR} ${PROJECT_SOURCE_DIR})
 
 # validate equals run on plugin parameters and world/task combinations (data/bad_params).
-add_test(NAME config.validate_equals_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_equals_run_test.sh
+add_test(NAME config.validate_equals_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_validate_equals_run.sh
   $<TARGET_FILE:demir_cli> ${DEMIR_PLUGIN_BUILD_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validate_equals_run)
 set_tests_properties(config.validate_equals_run PROPERTIES TIMEOUT 300)

@@ -22,7 +22,7 @@ target_link_options(demir_fuzz_flags INTERFACE -fsanitize=address,undefined)
 # (framework/CMakeLists.txt): a file added, split or renamed there is compiled here too. A
 # decoder that comes to need another module fails to link, naming the symbol; add the module.
 # The linker takes from the static library only the objects the targets reach.
-set(fuzz_modules core comms protocol config staffing mission psplib)
+set(fuzz_modules core comms protocol config staffing mission)
 get_property(kernel_sources GLOBAL PROPERTY DEMIR_KERNEL_SOURCES)
 set(fuzz_sources)
 set(modules_seen)
@@ -39,8 +39,11 @@ foreach(module ${fuzz_modules})
     message(FATAL_ERROR "tests/fuzz: the kernel has no sources in src/${module}/ (renamed? update fuzz_modules)")
   endif()
 endforeach()
-add_library(demir_fuzz_kernel STATIC ${fuzz_sources})
-target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include)
+# The PSPLIB reader (tools/psplib) is a decoder too.
+get_property(psplib_sources GLOBAL PROPERTY DEMIR_PSPLIB_SOURCES)
+get_property(psplib_include GLOBAL PROPERTY DEMIR_PSPLIB_INCLUDE)
+add_library(demir_fuzz_kernel STATIC ${fuzz_sources} ${psplib_sources})
+target_include_directories(demir_fuzz_kernel PUBLIC ${kernel}/include ${PROJECT_BINARY_DIR}/framework/include ${psplib_include})
 target_link_libraries(demir_fuzz_kernel PUBLIC demir_fuzz_flags Eigen3::Eigen yaml-cpp protobuf::libprotobuf PkgConfig::ISAL
   PRIVATE Boost::headers)
 target_compile_options(demir_fuzz_kernel PRIVATE -fsanitize=fuzzer-no-link)

@@ -1,7 +1,7 @@
 # PSPLIB import: the .sm parser, the optimum table, the conversion to a demir run config, a
 # converted instance run end to end, and `demir import psplib` on good and malformed files.
 add_executable(test_psplib test_parser.cpp test_conversion.cpp test_run.cpp)
-target_link_libraries(test_psplib PRIVATE demir_test_support demir::demir GTest::gtest_main)
+target_link_libraries(test_psplib PRIVATE demir_test_support demir_psplib GTest::gtest_main)
 target_compile_definitions(test_psplib PRIVATE DEMIR_PSPLIB_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_psplib abstract work travel_time ideal gpr)
 demir_warnings(test_psplib)

@@ -1,7 +1,7 @@
 # The SDK as outside authors get it: install this build, build examples/{patrol,recharge}_task against the
 # install alone, and run the installed programs on it. Needs the whole tree built (CI does).
 add_test(NAME sdk.installed_example
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_sdk_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_installed_sdk.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/installed_example)
 set_tests_properties(sdk.installed_example PROPERTIES LABELS sdk TIMEOUT 600 ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CTEST=${CMAKE_CTEST_COMMAND}")
 
@@ -14,7 +14,7 @@ set_tests_properties(sdk.doc_quotes PROPERTIES LABELS sdk)
 
 # examples/warehouse is made of shipped plugins only: it must validate and be achieved.
 add_test(NAME sdk.warehouse_example
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/warehouse_example_test.sh $<TARGET_FILE:demir_cli> ${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_warehouse_example.sh $<TARGET_FILE:demir_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/warehouse)
 set_tests_properties(sdk.warehouse_example PROPERTIES LABELS sdk TIMEOUT 300
   ENVIRONMENT "DEMIR_PLUGIN_PATH=${DEMIR_PLUGIN_BUILD_DIR}")

@@ -5,7 +5,7 @@ demir_add_plugin(test_grow SOURCES grow_task.cpp OUTPUT_DIRECTORY ${sim_plugin_d
 
 add_executable(test_sim test_end_to_end.cpp test_staffing_runs.cpp test_contingencies.cpp test_cli_run.cpp test_cancelled_auction.cpp test_join.cpp test_failures_config.cpp test_same_instant.cpp test_radio_grid.cpp test_failure_credit.cpp test_livelock.cpp
   test_partial_connectivity.cpp test_crashed_members.cpp test_recorders.cpp)
-target_link_libraries(test_sim PRIVATE demir::demir demir_test_support GTest::gtest_main)
+target_link_libraries(test_sim PRIVATE demir::demir demir_psplib demir_test_support GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_sim PRIVATE DEMIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DEMIR_SIM_PLUGIN_DIR="${sim_plugin_dir}" DEMIR_SIM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs" DEMIR_CLI="$<TARGET_FILE:demir_cli>")
@@ -25,7 +25,7 @@ endif()
 
 # The reliability sweep (docs/reliability.md): not a test, a tool the docs' table comes from.
 add_executable(demir_radio_sweep radio_sweep.cpp)
-target_link_libraries(demir_radio_sweep PRIVATE demir::demir demir_test_support)
+target_link_libraries(demir_radio_sweep PRIVATE demir::demir demir_psplib demir_test_support)
 target_include_directories(demir_radio_sweep PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 demir_warnings(demir_radio_sweep)
 foreach(p IN ITEMS kinematic abstract box2d ode work pickup deliver push inspect locate clean travel_time time_to_reach

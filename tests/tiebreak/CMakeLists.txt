@@ -1,4 +1,4 @@
-add_executable(test_gpr gpr_test.cpp)
+add_executable(test_gpr test_gpr.cpp)
 target_link_libraries(test_gpr PRIVATE demir::demir GTest::gtest_main)
 target_compile_definitions(test_gpr PRIVATE SHIPPED_PLUGIN_DIR="${DEMIR_PLUGIN_BUILD_DIR}")
 add_dependencies(test_gpr gpr)

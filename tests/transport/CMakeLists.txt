@@ -1,17 +1,17 @@
 find_package(cppzmq REQUIRED)
 
-add_executable(test_radio_model radio_model_test.cpp)
+add_executable(test_radio_model test_radio_model.cpp)
 target_link_libraries(test_radio_model PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(test_radio_model)
 gtest_discover_tests(test_radio_model TEST_PREFIX transport.)
 
-add_executable(test_zmq_radio zmq_radio_test.cpp)
+add_executable(test_zmq_radio test_zmq_radio.cpp)
 target_link_libraries(test_zmq_radio PRIVATE demir::demir cppzmq GTest::gtest_main)
 demir_warnings(test_zmq_radio)
 add_dependencies(test_zmq_radio zmq_radio)
 gtest_discover_tests(test_zmq_radio TEST_PREFIX transport.)
 
-add_executable(test_ideal_paths ideal_paths_test.cpp)
+add_executable(test_ideal_paths test_ideal_paths.cpp)
 target_link_libraries(test_ideal_paths PRIVATE demir::demir GTest::gtest_main)
 demir_warnings(test_ideal_paths)
 add_dependencies(test_ideal_paths ideal)
@@ -45,7 +45,7 @@ foreach(config IN LISTS shipped_configs)
 endforeach()
 
 # The shipped configs run on zmq_radio and give the same run as `ideal`.
-add_executable(test_shipped_transport shipped_configs_test.cpp)
+add_executable(test_shipped_transport test_shipped_configs.cpp)
 target_link_libraries(test_shipped_transport PRIVATE demir_test_support demir::demir GTest::gtest_main)
 target_compile_definitions(test_shipped_transport PRIVATE DEMIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 demir_warnings(test_shipped_transport)

@@ -5,4 +5,3 @@ add_library(demir_campaign STATIC
 target_include_directories(demir_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(demir_campaign PUBLIC demir::demir nlohmann_json::nlohmann_json)
 demir_warnings(demir_campaign)
-target_link_libraries(demir_cli PRIVATE demir_campaign)

@@ -3,7 +3,10 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAK
 add_executable(demir_cli ${cli_sources})
 set_target_properties(demir_cli PROPERTIES OUTPUT_NAME demir)
 target_include_directories(demir_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demir_cli PRIVATE demir::demir CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+# What the subcommands call: the kernel, the distributed mode (world, agent, launch, keys) and the
+# campaign; the CLI itself only parses, calls and prints.
+target_link_libraries(demir_cli PRIVATE demir::demir demir_distributed demir_zmq_security demir_campaign demir_psplib CLI11::CLI11
+  spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
 demir_warnings(demir_cli)
 # The process's allocator: mimalloc when found. Runs allocate per message (protobuf decoding,
 # beliefs' strings); mimalloc takes ~10 % off the PSPLIB bench (docs/performance.md, Allocator).

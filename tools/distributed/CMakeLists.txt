@@ -18,10 +18,6 @@ protobuf_generate(TARGET demir_distributed LANGUAGE cpp PROTOC_OUT_DIR ${CMAKE_C
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR})
 demir_warnings(demir_distributed)
 
-# The world, agent and launch subcommands live in tools/cli/commands/ (globbed into demir_cli).
-target_link_libraries(demir_cli PRIVATE demir_distributed)
-
-# CURVE (engineer B) plugs in here when its folder brings its own CMakeLists.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/security/CMakeLists.txt)
-  add_subdirectory(security)
-endif()
+# CURVE security: key files, the curve config block, the ZAP handler (security/).
+add_subdirectory(security)
+target_link_libraries(demir_distributed PUBLIC demir_zmq_security)

@@ -16,10 +16,3 @@ find_package(Threads REQUIRED)
 target_link_libraries(demir_zmq_security PUBLIC demir::demir cppzmq PRIVATE spdlog::spdlog Threads::Threads)
 demir_warnings(demir_zmq_security)
 
-# The world/agent code and `demir keys` (tools/cli/commands/keys.cpp) use it.
-if(TARGET demir_distributed)
-  target_link_libraries(demir_distributed PUBLIC demir_zmq_security)
-endif()
-if(TARGET demir_cli)
-  target_link_libraries(demir_cli PRIVATE demir_zmq_security)
-endif()

@@ -2,7 +2,7 @@
 # validate equals run: on every config of tests/config/data/bad_params (plugin parameters a plugin
 # refuses, tasks their world cannot host), `demir validate` and `demir run` both exit 2, without
 # a signal, and print the same FILE:LINE:COLUMN error lines.
-# Usage: validate_equals_run_test.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR WORK_DIR
+# Usage: test_validate_equals_run.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR WORK_DIR
 set -u
 demir=$1 plugins=$2 src=$3 work=$4
 export DEMIR_PLUGIN_PATH=$plugins

@@ -30,7 +30,7 @@ struct Instance {
   [[nodiscard]] std::size_t resources() const { return capacities.size(); }
 };
 
-DEMIR_API Instance parse_psplib(std::istream& in, const std::string& file);
-DEMIR_API Instance parse_psplib_file(const std::string& path);
+Instance parse_psplib(std::istream& in, const std::string& file);
+Instance parse_psplib_file(const std::string& path);
 
 }  // namespace demir::psplib

@@ -1,6 +1,6 @@
 #!/bin/sh
 # examples/warehouse: validates, runs to completion (exit 0), and the same seed gives the same
-# summary. usage: warehouse_example_test.sh DEMIR SOURCE_DIR WORK_DIR
+# summary. usage: test_warehouse_example.sh DEMIR SOURCE_DIR WORK_DIR
 set -eu
 demir=$1 src=$2 work=$3
 rm -rf "$work"

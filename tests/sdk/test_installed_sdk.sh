@@ -3,7 +3,7 @@
 # outside author would:
 # install, configure with only CMAKE_PREFIX_PATH, build, then use the installed programs to
 # find the plugin (DEMIR_PLUGIN_PATH), run its contract suite, and validate and run a mission.
-# usage: installed_sdk_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
+# usage: test_installed_sdk.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -eu
 build=$1 src=$2 work=$3
 prefix=$work/prefix

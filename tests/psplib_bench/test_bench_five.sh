@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: bench_five_test.sh DEMIR DATA_DIR WORK_DIR
+# Usage: test_bench_five.sh DEMIR DATA_DIR WORK_DIR
 set -euo pipefail
 demir=$1 data=$2 work=$3
 mkdir -p "$work"

@@ -33,12 +33,12 @@ struct Converted {
   Team team;
 };
 
-DEMIR_API Converted convert(const Instance& instance);
+Converted convert(const Instance& instance);
 // The run config of an instance, built directly (`demir bench psplib` runs hundreds: reading
 // each back from YAML text was a twentieth of the benchmark). The same run as its YAML text
 // gives (tests/psplib, RunConfigEqualsItsYaml).
-DEMIR_API RunConfig run_config(const Instance& instance, const ConversionOptions& options = {});
+RunConfig run_config(const Instance& instance, const ConversionOptions& options = {});
 // That config as YAML (docs/config.md), the mission inline, as `demir import psplib` writes it.
-DEMIR_API std::string run_config_yaml(const Instance& instance, const ConversionOptions& options = {});
+std::string run_config_yaml(const Instance& instance, const ConversionOptions& options = {});
 
 }  // namespace demir::psplib

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The demir command as a user meets it: output and exit status (0 ok, 2 bad input, 1 failure).
-# Usage: cli_test.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR
+# Usage: test_cli.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR
 set -u
 demir=$1 plugins=$2 src=$3
 export DEMIR_PLUGIN_PATH=$plugins

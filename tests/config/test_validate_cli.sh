@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `demir validate` as a user meets it: its output and exit status (0 valid, 2 bad input).
-# Usage: validate_cli_test.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR
+# Usage: test_validate_cli.sh DEMIR_BINARY PLUGIN_DIR SOURCE_DIR
 set -u
 demir=$1 plugins=$2 src=$3
 export DEMIR_PLUGIN_PATH=$plugins

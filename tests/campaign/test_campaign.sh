@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `demir campaign` as a user meets it. Usage: campaign_test.sh DEMIR_BINARY PLUGIN_DIR MODE
+# `demir campaign` as a user meets it. Usage: test_campaign.sh DEMIR_BINARY PLUGIN_DIR MODE
 #   cli: bad input (exit 2), a campaign whose runs miss a shrunk bound (exit 1, each failing
 #        run reproduced by `demir run` from its folder, event for event), the same campaign
 #        whatever --jobs

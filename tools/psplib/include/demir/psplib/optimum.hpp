@@ -11,7 +11,7 @@
 
 namespace demir::psplib {
 
-class DEMIR_API OptimumTable {
+class OptimumTable {
  public:
   // Every line starting with three integers is a row; other lines (the header) are skipped.
   static OptimumTable parse(std::istream& in, const std::string& file);
@@ -27,6 +27,6 @@ class DEMIR_API OptimumTable {
 };
 
 // (parameter, instance) from a name like "j3012_7": the last two integers, split at '_'.
-DEMIR_API std::optional<std::pair<int, int>> instance_key(const std::string& name);
+std::optional<std::pair<int, int>> instance_key(const std::string& name);
 
 }  // namespace demir::psplib

@@ -84,6 +84,30 @@ TEST(LossyRadio, ABidderAnswersARepeatedAnnounceWithItsBidAgainButLogsOneBid) {
   for (const auto& e : repeat.events) EXPECT_NE(e.type, "bid") << "the event log has one bid per auction";
 }
 
+// A window longer than failure_timeout (a lossy radio's repeats, relays' hops): r3 bid in r1's
+// auction of a, which can fill its slots and so is not announced again. r3 used to forget it
+// failure_timeout after hearing it, open an auction of a of its own, and decline the Award it had
+// bid for; two auctioneers that each needed the other did so in turns (campaign seed 1, run6585:
+// 23 % loss, a 14 s window, 100 s lost). It keeps it until the deadline and a round trip.
+TEST(LossyRadio, ABidderRemembersAnAuctionUntilItsDeadlineAndOpensNoneOfItsOwnMeanwhile) {
+  Fixture f(std::make_shared<Gpr>(), "greedy", kDelay);
+  ASSERT_EQ(sent<Announce>(f.first).size(), 1u);
+  ASSERT_EQ(sent<Announce>(f.first)[0].second.task, "a");
+  // r1's announce of a is cheaper: r3 withdraws its own and bids in r1's, open until t = 20 s.
+  const auto conflict = f.deliver({f.msg("r1", Announce{"a", 50, 2, 4.0, {}, 20.0})}, 0.5);
+  ASSERT_EQ(sent<Bid>(conflict).size(), 1u);
+  for (double t = 1.0; t <= 15.0; t += 0.5) {
+    auto out = f.deliver({f.msg("r1", Status{}), f.msg("r2", Status{}), f.msg("r4", Status{})}, t);
+    f.agent->step(t, 0.1, RobotState{}, out);
+    f.agent->quiet(t, out);
+    for (const auto& e : out.events) EXPECT_NE(e.type, "auction_opened") << "at t = " << t << ": " << e.task;
+  }
+  // r1's Award comes before its deadline: taken.
+  const auto award = f.deliver({f.msg("r1", Award{"a", 50, {"r1", "r3"}, 5.0, 2})}, 16.0);
+  ASSERT_EQ(replies(award).size(), 1u);
+  EXPECT_TRUE(replies(award)[0].accept) << replies(award)[0].reason;
+}
+
 }  // namespace
 // r3 auctions a (two robots) and leads [r1, r3]; r1 then presumes r3 failed during a loss burst
 // and says, in a Status sent after it accepted, that it holds a in a coalition of its own. It

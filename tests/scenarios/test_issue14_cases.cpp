@@ -146,6 +146,37 @@ TEST_P(HeavyBoxReqno, IsDiscoveredToBeTwo) {
   EXPECT_EQ(achieved->robots.size(), 2u);
 }
 
+// Idle robots standing round a single robot's work location (where their last task ended, or
+// where they failed this one as stuck) keep the robot that comes to do it farther than the
+// 0.02 m tolerance (one alone is shoved aside, three hold each other): each comer failed the
+// task as stuck until it was declared unachievable (campaign seed 1, box2d: run9263, run7173,
+// run1084, run5813). The idle robots now step aside.
+TEST(Issue14, AnIdleRobotByAWorkLocationMakesWayForTheRobotThatDoesIt) {
+  if (!built("box2d")) GTEST_SKIP() << "world 'box2d' is not built";
+  const auto dir = std::filesystem::path(DEMIR_SCENARIO_WORK_DIR);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "make_way.mission.yaml") << R"(
+mission: {name: make_way}
+arena: {size: [2, 2], walls: true}
+tasks:
+  - {id: t1, type: work, reqcap: [laser], relinfo: {duration: 2, location: [1.0, 1.0]}}
+)";
+  std::ofstream(dir / "make_way.yaml") << R"(
+mission: make_way.mission.yaml
+team:
+  - {id: r1, capabilities: [camera], max_speed: 0.075, start: {position: [1.0, 1.04], heading: 0}}
+  - {id: r2, capabilities: [camera], max_speed: 0.075, start: {position: [1.04, 0.97], heading: 0}}
+  - {id: r3, capabilities: [camera], max_speed: 0.075, start: {position: [0.96, 0.97], heading: 0}}
+  - {id: r4, capabilities: [laser], max_speed: 0.075, start: {position: [1.0, 0.4], heading: 1.5708}}
+world: box2d
+time_limit: 300
+)";
+  const auto r = run(demir::load_run_config((dir / "make_way.yaml").string()));
+  EXPECT_TRUE(r.achieved) << r.reason;
+  EXPECT_EQ(count(r.events, "task_failed"), 0u);
+  EXPECT_LT(r.end_time, 40.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, HeavyBoxReqno, ::testing::Values("box2d", "ode"));
 
 }  // namespace

@@ -128,5 +128,33 @@ tasks:
   EXPECT_TRUE(r.achieved) << r.reason;
 }
 
+// r1 does t1 in a corner and stays there; r2, the only camera, starts out of range in the other
+// corner and never hears t1 achieved. It goes where t1 is done (seek.cpp), hears r1's status
+// there and does t2. Before, it waited where it stood until the time limit (campaign seed 1,
+// run3510, run8989, run4983, run5583, run9397, run7241).
+TEST(PartialConnectivity, AnIdleRobotCutOffFromItsPredecessorGoesWhereItIsDone) {
+  const auto cfg = config_from("seek_pair", R"(
+team:
+  - {id: r1, capabilities: [laser], max_speed: 0.3, start: {position: [0.4, 0.4], heading: 0}}
+  - {id: r2, capabilities: [camera], max_speed: 0.3, start: {position: [3.6, 2.6], heading: 0}}
+world: kinematic
+transport: {id: zmq_radio, params: {range: 1.5}}
+time_limit: 120
+)",
+                               R"(
+mission: {name: seek_pair}
+arena: {size: [4, 3], walls: true}
+tasks:
+  - {id: t1, type: work, reqcap: [laser], relinfo: {duration: 3, location: [0.6, 0.4]}}
+  - {id: t2, type: work, reqcap: [camera], deps: [t1], relinfo: {duration: 3, location: [1.0, 0.8]}}
+)");
+  const auto r = run_checked(cfg, {}, "seek_pair");
+  EXPECT_TRUE(r.achieved) << r.reason;
+  EXPECT_TRUE(presumed(r, "r1", "r2"));  // out of range of each other at first
+  const auto done = of_type(r, "task_achieved", "t2");
+  ASSERT_EQ(done.size(), 1u);
+  EXPECT_EQ(done[0].robots, std::vector<std::string>{"r2"});
+}
+
 }  // namespace
 }  // namespace demir::test

@@ -4,6 +4,7 @@
 #include <demir/agent/agent.hpp>
 
 #include "context.hpp"
+#include "idle_motion.hpp"
 #include "membership.hpp"
 #include "negotiator.hpp"
 
@@ -17,7 +18,8 @@ namespace demir::agent {
 Agent::Agent(AgentSetup setup)
     : c_(std::make_unique<Context>(std::move(setup))),
       negotiator_(std::make_unique<Negotiator>(*c_)),
-      membership_(std::make_unique<Membership>(*c_)) {
+      membership_(std::make_unique<Membership>(*c_)),
+      idle_(std::make_unique<IdleMotion>(*c_)) {
   negotiator_->set_membership(*membership_);
   membership_->set_negotiator(*negotiator_);
 }
@@ -50,9 +52,13 @@ RobotCommand Agent::step(double now, double dt, const RobotState& state, Outbox&
   // A deferred announce whose quiet round never came (a driver without quiet rounds): decide
   // again, this time announcing.
   if (negotiator_->deferred_overdue()) c.dirty = true;
-  const RobotCommand cmd = membership_->execute(state, dt, out);
+  RobotCommand cmd = membership_->execute(state, dt, out);
   negotiator_->close_due(out);
   decide(out);
+  // Idle and waiting on news from out of range: go and look; else out of the way of the robots
+  // coming to their task (idle_motion.cpp).
+  if (!c.cur) cmd = idle_->command(negotiator_->bound());
+  else idle_->committed();
   return cmd;
 }
 

@@ -192,6 +192,19 @@ void Membership::lost_member(const std::string& robot, Outbox& out) {
   }
 }
 
+// The member's side of the rule above: our leader says, a while after we committed, that it
+// holds nothing or is in a coalition of another task: it left ours without our hearing it, and
+// would never say Start. Campaign seed 1, run7146 (10 % loss): the auctioneer (not a member)
+// replaced a member that declined, the re-sent Award naming the new leader never reached it, so
+// it took the decliner for its leader, was released by that one's Stop and went on to another
+// task; the member that had the re-sent Award waited on it until the time limit. A leader on a
+// solo task may hold ours queued, unseen in its status: only another coalition counts.
+bool Membership::leader_left(int leader, double sent, int t, std::size_t members) const {
+  if (!c_.cur || c_.cur->leader == c_.id() || c_.beliefs.robot_id(leader) != c_.cur->leader) return false;
+  if (!(t < 0 || (t != c_.cur->task && members > 1))) return false;
+  return sent > c_.cur->since + c_.round_trip() + c_.detector.timeout(leader);
+}
+
 void Membership::on_status(const std::string& from, double sent, const protocol::Status& s, const MessageIds& ids,
                       Outbox& out) {
   auto& n = c_.beliefs.news(ids.sender);
@@ -235,6 +248,7 @@ void Membership::on_status(const std::string& from, double sent, const protocol:
     const bool split = t == c_.cur->task && std::isfinite(c_.cur->formed_at) && sent > c_.cur->formed_at;
     if (c_.cur->ready.count(from) || split || (t < 0 && sent > idle_after)) lost_member(from, out);
   }
+  if (leader_left(ids.sender, sent, t, ids.members.size())) lost_member(from, out);
   if (t < 0 || c_.beliefs.achieved(t) || ids.info < 0) return;
   const protocol::TaskInfo* info = &s.tasks[static_cast<std::size_t>(ids.info)];
   // Resuming (docs/allocation.md): only a state from a member of a coalition that has started.

@@ -52,6 +52,9 @@ class Membership {
   void heartbeat(Outbox& out);
   void forget_abandoned();
   void lost_member(const std::string& robot, Outbox& out);
+  // Our leader (robot index) says, in a status sent at `sent`, that it holds task `task` (-1:
+  // none) with `members` robots: it left our coalition.
+  [[nodiscard]] bool leader_left(int leader, double sent, int task, std::size_t members) const;
   void maybe_achieve(Outbox& out);  // leader: every member's share is done
 
   Context& c_;

@@ -76,9 +76,17 @@ void Negotiator::withdraw_fresh(int t, const std::string& reason, Outbox& out) {
 }
 
 // An auction heard long ago whose end never reached us (lost, or a withdrawn loser that told
-// only its bidders) is forgotten; its task may be auctioned again, so decide again.
+// only its bidders) is forgotten; its task may be auctioned again, so decide again. Not before
+// its deadline and a round trip: an announce that can fill its slots is not repeated, and a
+// window longer than failure_timeout (a lossy radio's repeats, relays' hops) outlasted it. The
+// bidder then forgot its bid, opened an auction of its own and declined the Award it had bid
+// for, and two auctioneers that each needed the other did so in turns (campaign seed 1,
+// run6585: 23 % loss, a 14 s window, t1 and t3 cancelled in turns for 100 s).
 void Negotiator::forget_stale() {
-  if (std::erase_if(heard_, [&](const auto& kv) { return c_.now - kv.second.heard_at > c_.setup.config.failure_timeout; }))
+  if (std::erase_if(heard_, [&](const auto& kv) {
+        return c_.now - kv.second.heard_at > c_.setup.config.failure_timeout &&
+               c_.now > kv.second.announce.deadline + c_.round_trip();
+      }))
     c_.dirty = true;
 }
 

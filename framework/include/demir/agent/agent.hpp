@@ -82,6 +82,7 @@ struct Outbox {
 class Context;
 class Negotiator;
 class Membership;
+class IdleMotion;
 
 // The thin agent: it routes each message to the part that handles it and ticks the parts; the
 // Negotiator holds the auctions, the Membership liveness and the coalition, the Context what
@@ -119,6 +120,7 @@ class DEMIR_API Agent {
   std::unique_ptr<Context> c_;
   std::unique_ptr<Negotiator> negotiator_;
   std::unique_ptr<Membership> membership_;
+  std::unique_ptr<IdleMotion> idle_;
   // Reused for every message: a delivery's ids when it brings none of this team and mission, and
   // a relayed message's.
   MessageIds own_ids_, relay_ids_;

@@ -4,9 +4,10 @@
  * Three robots, two tasks: T0 needs one robot, T1 a coalition of two; every robot fits both.
  * The radio loses and reorders messages (each within a budget, so the search is finite;
  * reordering keeps each sender-to-receiver order, as every transport does), and one robot may
- * crash at any moment. Duplicates are not modelled as messages: every agent drops a message
- * whose (sender, seq) it has seen before any handler runs (Beliefs::kSeenWindow, tested in
- * tests/agent and tests/sim's DuplicatedMessagesChangeNothing), so a duplicate is a no-op. Costs are abstracted away: whoever may
+ * crash at any moment. It may also deliver a message twice (DUPS): every message carries its
+ * sender's sequence number and the receiver drops one whose (sender, seq) it has seen
+ * (first_time, as Beliefs::first_time) before any handler runs; -DNO_DEDUP leaves that out,
+ * and the search must then find a violation. Costs are abstracted away: whoever may
  * announce, bid or be chosen by the code's rules may do so here in any order, so every cost
  * ranking is covered. Time is abstracted too: heartbeats, deadlines and failure detection are
  * actions that may happen at any point; the two timing facts the code relies on are stated
@@ -26,7 +27,7 @@
 #define NONE 255
 #define ALL 7         /* bits of all robots */
 #ifndef QSIZE
-#define QSIZE 14      /* messages in flight */
+#define QSIZE 18      /* messages in flight */
 #endif
 
 #ifndef MAXAUC
@@ -47,14 +48,21 @@
 #ifndef CRASHES
 #define CRASHES 1
 #endif
+#ifndef DUPS
+#define DUPS 0        /* copies the radio may deliver */
+#endif
+#ifndef SEEN_WINDOW
+#define SEEN_WINDOW 16  /* Beliefs::kSeenWindow (64 in the code; see first_time) */
+#endif
 
 /* The answers to an Announce of a task executed or achieved (on_announce): STATUS_REPLY, the
  * Status of a robot executing it; ACHIEVED_REPLY, the Achieved of a robot that knows it achieved. */
 mtype = { ANNOUNCE, BID, AWARD, ACCEPT, DECLINE, READY, START, ACHIEVED, CANCEL, STOP, STATUS, STATUS_REPLY,
-          ACHIEVED_REPLY };
+          ACHIEVED_REPLY, STATUS_EXEC };   /* STATUS_EXEC: a Status with executing set */
 
-/* kind, task, from, to, members (or kept members of a re-recruit), auction id */
-chan net = [QSIZE] of { mtype, byte, byte, byte, byte, byte };
+/* kind, task, from, to, members (or kept members of a re-recruit), auction id, the sender's
+ * sequence number (Message::seq; 0 when DUPS is 0, as nothing then reads it) */
+chan net = [QSIZE] of { mtype, byte, byte, byte, byte, byte, byte };
 
 byte reqno[NT];
 
@@ -79,6 +87,33 @@ byte crashed_set;     /* the same, bit per robot */
 bool ach_emitted[NT];
 byte k_, p_, more_;   /* loop and scratch variables of the inlines (all steps are atomic) */
 byte budget_loss = LOSS, budget_reorder = REORDER, budget_retx = RETX, budget_crash = CRASHES, budget_status = STATUSES;
+byte budget_dup = DUPS;
+#if DUPS > 0
+/* Agent::seq_, and each receiver's record of each sender (Beliefs::Peer::top, bits), by
+ * receiver * NR + sender */
+byte seqc[NR];
+byte top_[NR * NR];
+short seen_[NR * NR];
+/* A copy is in flight. Once none is and none may come (budget_dup 0), every later arrival is
+ * an original with a seq above its pair's top (each pair's order is kept), which first_time
+ * accepts: the numbers and records change nothing from then on, so they are cleared and no
+ * longer kept (states that differ only in them are one state). */
+bool copy_left;
+#define numbered (budget_dup > 0 || copy_left)
+#endif
+bool ft_;             /* first_time's answer */
+byte j_;              /* hear_statuses' loop */
+/* Messages in flight when robot r started its task, not yet taken off the radio: a task lasts
+ * longer than the radio's worst delay, so they have arrived (or are lost) when it ends. A
+ * message that was overtaken counts as taken off (so the finish may come a little early). */
+byte before_start[NR];
+/* The auctions open when robot i started (by i * NR + auctioneer: its id, 0 none): each closes
+ * within an auction's lifetime, shorter than the task, so it has ended, and its Award has
+ * arrived or is lost, when the task ends (auction_over). */
+byte start_auc[NR * NR];
+#define auction_over(i, J) (start_auc[i * NR + J] == 0 || \
+  ((a_t[J] == NONE || a_id[J] != start_auc[i * NR + J]) && !(net ?? [AWARD, _, J, _, _, eval(start_auc[i * NR + J]), _])))
+mtype hs_kind;
 
 #define bit(r) (1 << (r))
 #define has(set, r) (((set) >> (r)) & 1)
@@ -86,25 +121,87 @@ byte budget_loss = LOSS, budget_reorder = REORDER, budget_retx = RETX, budget_cr
 /* leader_of(): the auctioneer if a member, else the lowest member */
 #define lowest(s) (has(s, 0) -> 0 : (has(s, 1) -> 1 : 2))
 #define leader_of(auc, s) (has(s, auc) -> auc : lowest(s))
-/* a message of this kind addressed to robot r is in flight */
-#define inbound(r, k) (net ?? [k, _, _, r, _, _])
+/* a message of this kind addressed to robot r is in flight (eval: a bare variable in a poll
+ * matches any value) */
+#define inbound(r, k) (net ?? [k, _, _, eval(r), _, _, _])
+
+/* Agent::send: the next sequence number of the sender (a broadcast's copies share one) */
+#if DUPS > 0
+#define next_seq(f) if :: numbered -> seqc[f]++; assert(seqc[f] < 255); sq_ = seqc[f] :: else -> sq_ = 0 fi
+#else
+#define next_seq(f) sq_ = 0
+#endif
+byte sq_;
+
+inline put(s_kind, s_t, s_from, s_to, s_mem, s_aid) {
+  assert(nfull(net));   /* QSIZE bounds the model, not the radio: raise it if this fails */
+  net!s_kind, s_t, s_from, s_to, s_mem, s_aid, sq_
+}
 
 inline send(s_kind, s_t, s_from, s_to, s_mem, s_aid) {
-  assert(nfull(net));   /* QSIZE bounds the model, not the radio: raise it if this fails */
-  net!s_kind, s_t, s_from, s_to, s_mem, s_aid
+  next_seq(s_from);
+  put(s_kind, s_t, s_from, s_to, s_mem, s_aid);
+  sq_ = 0
 }
 
 inline broadcast(b_kind, b_t, b_from, b_mem, b_aid) {
+  next_seq(b_from);
   for (k_ : 0 .. NR - 1) {
     if
-    :: k_ != b_from -> send(b_kind, b_t, b_from, k_, b_mem, b_aid)
+    :: k_ != b_from -> put(b_kind, b_t, b_from, k_, b_mem, b_aid)
     :: else -> skip
     fi
   }
-  k_ = 0
+  k_ = 0; sq_ = 0
+}
+
+/* Beliefs::first_time(sender, seq) as robot r runs it on every message before any handler:
+ * true the first time; a seq more than SEEN_WINDOW below the highest seen counts as seen.
+ * The model keeps each sender-to-receiver order, so only a copy arrives with a seq at or
+ * below the highest seen: the window's size changes nothing here. -DNO_DEDUP: every message
+ * is taken as new (the drop forgotten), which the search must catch. */
+inline first_time(f_r, f_s, f_q) {
+#if DUPS > 0 && !defined(NO_DEDUP) && defined(TOP_ONLY)
+  ft_ = !numbered || f_q > top_[f_r * NR + f_s];
+  if :: ft_ && numbered -> top_[f_r * NR + f_s] = f_q :: !ft_ -> copy_left = false :: else -> skip fi;
+  if
+  :: !numbered -> for (p_ : 0 .. NR * NR - 1) { top_[p_] = 0 }; p_ = 0; seqc[0] = 0; seqc[1] = 0; seqc[2] = 0
+  :: else -> skip
+  fi
+#elif DUPS > 0 && !defined(NO_DEDUP)
+  ft_ = false;
+  if
+  :: !numbered -> ft_ = true
+  :: numbered && f_q + SEEN_WINDOW <= top_[f_r * NR + f_s] -> skip   /* older than the window */
+  :: numbered && f_q + SEEN_WINDOW > top_[f_r * NR + f_s] && f_q > top_[f_r * NR + f_s] ->
+     if
+     :: f_q - top_[f_r * NR + f_s] >= SEEN_WINDOW -> seen_[f_r * NR + f_s] = 0
+     :: else ->   /* slide: the slots of top+1 .. seq-1 stand for new numbers, none seen yet */
+        for (p_ : top_[f_r * NR + f_s] + 1 .. f_q - 1) {
+          seen_[f_r * NR + f_s] = seen_[f_r * NR + f_s] & ~(1 << (p_ % SEEN_WINDOW))
+        };
+        p_ = 0
+     fi;
+     top_[f_r * NR + f_s] = f_q;
+     seen_[f_r * NR + f_s] = seen_[f_r * NR + f_s] | (1 << (f_q % SEEN_WINDOW)); ft_ = true
+  :: else ->
+     if
+     :: (seen_[f_r * NR + f_s] >> (f_q % SEEN_WINDOW)) & 1 -> copy_left = false   /* the copy, dropped */
+     :: else -> seen_[f_r * NR + f_s] = seen_[f_r * NR + f_s] | (1 << (f_q % SEEN_WINDOW)); ft_ = true
+     fi
+  fi;
+  if
+  :: !numbered -> for (p_ : 0 .. NR * NR - 1) { top_[p_] = 0; seen_[p_] = 0 }; p_ = 0;
+     seqc[0] = 0; seqc[1] = 0; seqc[2] = 0
+  :: else -> skip
+  fi
+#else
+  ft_ = true
+#endif
 }
 
 inline drop_commitment(dc_i) {
+  start_auc[dc_i * NR] = 0; start_auc[dc_i * NR + 1] = 0; start_auc[dc_i * NR + 2] = 0;
   cur_t[dc_i] = NONE; cur_auc[dc_i] = NONE; cur_aid[dc_i] = 0; cur_lead[dc_i] = NONE;
   cur_mem[dc_i] = 0; cur_ready[dc_i] = 0; cur_started[dc_i] = false
 }
@@ -154,7 +251,11 @@ inline lost_member(lm_i, lm_r) {
   :: else -> skip
   fi;
   if
+#ifndef KEEP_LOST_MEMBER  /* -DKEEP_LOST_MEMBER: the coalition goes on with the lost member, which the check must catch */
   :: cur_t[lm_i] != NONE && has(cur_mem[lm_i], lm_r) ->
+#else
+  :: false ->
+#endif
      cur_mem[lm_i] = cur_mem[lm_i] & ~bit(lm_r);
      cur_ready[lm_i] = cur_ready[lm_i] & ~bit(lm_r);
      if
@@ -307,7 +408,7 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
      :: cur_t[h_i] != h_t && has(coal[h_i * NT + h_t], h_from) -> coal[h_i * NT + h_t] = 0
      :: else -> skip
      fi
-  :: h_kind == STATUS || h_kind == STATUS_REPLY ->
+  :: h_kind == STATUS || h_kind == STATUS_EXEC || h_kind == STATUS_REPLY ->
      /* Agent::on_status: the achieved list (in aid), then the sender's commitment */
      known_ach[h_i] = known_ach[h_i] | h_aid;
      if :: has(h_aid, 0) -> status_achieved(h_i, 0) :: else -> skip fi;
@@ -329,7 +430,8 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
            fi
         :: else ->
            if
-           :: a_t[h_i] == h_t && a_keep[h_i] == 0 && !a_awarding[h_i] ->
+           :: a_t[h_i] == h_t && a_keep[h_i] == 0 && !a_awarding[h_i] && h_kind != STATUS ->
+              /* a fresh auction for a task someone executes is withdrawn */
               broadcast(CANCEL, h_t, h_i, 0, a_id[h_i]); end_auction(h_i)
            :: else -> skip
            fi;
@@ -362,45 +464,112 @@ inline handle(h_i, h_kind, h_t, h_from, h_mem, h_aid) {
   fi
 }
 
+/* Robot hs_to hears hs_from's Status as it is now (Agent::own_status: the commitment, executing
+ * or not, and the achieved list), or it is lost (within the loss budget). */
+inline hear_status(hs_to, hs_from) {
+  if
+  :: cur_t[hs_from] != NONE && cur_started[hs_from] -> hs_kind = STATUS_EXEC
+  :: else -> hs_kind = STATUS
+  fi;
+  if
+  :: true -> handle(hs_to, hs_kind, cur_t[hs_from], hs_from, cur_mem[hs_from], known_ach[hs_from])
+  :: budget_loss > 0 -> budget_loss--; printf("  lost: STATUS r%d -> r%d\n", hs_from, hs_to)
+  fi;
+  hs_kind = 0
+}
+
+/* The keepalives of a failure_timeout: robot hs_i hears a Status of every live robot (each
+ * robot broadcasts one at least every failure_timeout / 3, Agent::keepalive_period). */
+inline hear_statuses(hs_i) {
+  for (j_ : 0 .. NR - 1) {
+    if
+    :: j_ != hs_i && !crashed[j_] -> hear_status(hs_i, j_)
+    :: else -> skip
+    fi
+  };
+  j_ = 0
+}
+
 /* The radio: delivers any message in flight (rotating the queue reorders) or loses one, each
  * within its budget. A message to a crashed robot is lost. */
 active proctype Radio() {
-  mtype kind; byte t, from, to, mem, aid;
+  mtype kind; byte t, from, to, mem, aid, seq;
+end:  /* the radio idle, and below every robot with nothing to do, is a valid end (quiescence) */
   do
-  :: atomic { nempty(net) -> net?kind, t, from, to, mem, aid;
+  :: atomic { nempty(net) -> net?kind, t, from, to, mem, aid, seq;
+       for (j_ : 0 .. NR - 1) { if :: before_start[j_] > 0 -> before_start[j_]-- :: else -> skip fi }; j_ = 0;
        if
-       :: true -> printf("  %e r%d -> r%d T%d members %d auction %d\n", kind, from, to, t, mem, aid);
-          if :: !crashed[to] -> handle(to, kind, t, from, mem, aid) :: else -> skip fi
-       :: budget_loss > 0 -> budget_loss--; printf("  lost: %e r%d -> r%d T%d\n", kind, from, to, t)
+       :: true -> skip
+       /* delivered, and a copy of it later (after any later message of the same pair) */
+       :: budget_dup > 0 && nfull(net) -> budget_dup--; net!kind, t, from, to, mem, aid, seq;
+#if DUPS > 0
+          copy_left = true;
+#endif
+          printf("  copied: %e r%d -> r%d T%d seq %d\n", kind, from, to, t, seq)
+       :: budget_loss > 0 -> budget_loss--; printf("  lost: %e r%d -> r%d T%d\n", kind, from, to, t); goto done
        /* a later message overtakes this one; one sender's messages to one receiver keep their
         * order (every transport keeps it, docs/protocol.md), so only across pairs */
-       :: budget_reorder > 0 && nfull(net) && !(net ?? [_, _, eval(from), eval(to), _, _]) ->
-          budget_reorder--; net!kind, t, from, to, mem, aid
+       :: budget_reorder > 0 && nfull(net) && !(net ?? [_, _, eval(from), eval(to), _, _, _]) ->
+          budget_reorder--; net!kind, t, from, to, mem, aid, seq; goto done
        fi;
-       kind = 0; t = 0; from = 0; to = 0; mem = 0; aid = 0 }
+       if
+       :: !crashed[to] -> first_time(to, from, seq);
+          if
+          :: ft_ -> printf("  %e r%d -> r%d T%d members %d auction %d\n", kind, from, to, t, mem, aid);
+             handle(to, kind, t, from, mem, aid)
+          :: else -> printf("  dropped as seen: %e r%d -> r%d seq %d\n", kind, from, to, seq)
+          fi;
+          ft_ = false
+       :: else -> skip
+       fi;
+done:  kind = 0; t = 0; from = 0; to = 0; mem = 0; aid = 0; seq = 0 }
   od
 }
+
+#define ANNOUNCE_ACTION(T) \
+  :: atomic { !crashed[i] && cur_t[i] == NONE && a_t[i] == NONE && aidc[i] < MAXAUC && \
+              !has(known_ach[i], T) && heard[i * NT + T] == 0 && coal[i * NT + T] == 0 -> \
+       aidc[i]++; a_t[i] = T; a_id[i] = aidc[i]; a_bids[i] = 0; a_keep[i] = 0; a_declined[i] = 0; \
+       a_awarding[i] = false; \
+       printf("r%d announces T%d (auction %d)\n", i, T, a_id[i]); \
+       broadcast(ANNOUNCE, T, i, 0, a_id[i]) }
+
+/* An auction heard whose end never arrived is forgotten after failure_timeout, which is
+ * longer than an auction lasts plus the radio's delay: by then the auction is over (or its
+ * auctioneer crashed), everything it sent about it has arrived (anywhere) or is lost, and a
+ * Status of every live robot sent since has arrived or is lost (hear_statuses). */
+#define FORGET_ACTION(T, K) \
+  :: atomic { !crashed[i] && has(heard[i * NT + T], K) && (a_t[K] != T || crashed[K]) && \
+              !(net ?? [_, T, K, _, _, _, _]) -> heard[i * NT + T] = heard[i * NT + T] & ~bit(K); \
+       hear_statuses(i) }
+
+/* Failure detection: silence for failure_timeout (Agent::check_timeouts). The failure
+ * timeout exceeds the radio's worst delay plus a keepalive period, so only a crashed robot is
+ * presumed failed, and only once everything it sent before crashing has arrived (anywhere) or
+ * is lost, and a Status of every live robot sent since has arrived or is lost (hear_statuses). */
+#define DETECT_ACTION(K) \
+  :: atomic { !crashed[i] && K != i && crashed[K] && !has(presumed[i], K) && !(net ?? [_, _, K, _, _, _, _]) -> \
+       hear_statuses(i); \
+       presumed[i] = presumed[i] | bit(K); printf("r%d presumes r%d failed\n", i, K); \
+       heard[i * NT] = heard[i * NT] & ~bit(K); heard[i * NT + 1] = heard[i * NT + 1] & ~bit(K); \
+       coal[i * NT] = coal[i * NT] & ~bit(K); coal[i * NT + 1] = coal[i * NT + 1] & ~bit(K); \
+       lost_member(i, K) }
 
 /* One robot's own steps: the decisions of its tick and heartbeat. */
 proctype Robot(byte i) {
   byte t, chosen, k;
+end:
   do
-  /* DPTSS chose t: announce it (Agent::decide -> open_auction) */
-  :: atomic { !crashed[i] && cur_t[i] == NONE && a_t[i] == NONE && aidc[i] < MAXAUC ->
-       if :: t = 0 :: t = 1 fi;
-       if
-       :: !has(known_ach[i], t) && heard[i * NT + t] == 0 && coal[i * NT + t] == 0 ->   /* open, no auction heard */
-          aidc[i]++; a_t[i] = t; a_id[i] = aidc[i]; a_bids[i] = 0; a_keep[i] = 0; a_declined[i] = 0;
-          a_awarding[i] = false;
-          printf("r%d announces T%d (auction %d)\n", i, t, a_id[i]);
-          broadcast(ANNOUNCE, t, i, 0, a_id[i])
-       :: else -> skip
-       fi; t = 0 }
+  /* DPTSS chose T: announce it (Agent::decide -> open_auction); one alternative per task and,
+   * below, per robot, each enabled only when it changes something (no idle steps to explore) */
+  ANNOUNCE_ACTION(0)
+  ANNOUNCE_ACTION(1)
   /* The auction's deadline: award the best bids and self, or cancel (Agent::close_auction) */
-  /* The deadline exceeds the radio's worst delay: every announce and bid sent to i before
-   * it has arrived or is lost (docs/allocation.md, auction windows). */
+  /* The deadline is a round trip at least: its own announce has reached every robot (or is
+   * lost), and every announce, bid and answer sent to i before it has arrived or is lost
+   * (docs/allocation.md, auction windows). */
   :: atomic { !crashed[i] && a_t[i] != NONE && !a_awarding[i] && !inbound(i, ANNOUNCE) && !inbound(i, BID) &&
-              !inbound(i, STATUS_REPLY) && !inbound(i, ACHIEVED_REPLY) ->
+              !inbound(i, STATUS_REPLY) && !inbound(i, ACHIEVED_REPLY) && !(net ?? [ANNOUNCE, _, eval(i), _, _, _, _]) ->
        t = a_t[i];
        k = a_bids[i] & ~presumed[i] & ~a_keep[i];
        if :: a_keep[i] == 0 && cur_t[i] == NONE -> k = k | bit(i) :: else -> skip fi;
@@ -425,7 +594,8 @@ proctype Robot(byte i) {
   :: atomic { !crashed[i] && budget_status > 0 ->
        budget_status--;
        if
-       :: cur_t[i] != NONE -> broadcast(STATUS, cur_t[i], i, cur_mem[i], known_ach[i])
+       :: cur_t[i] != NONE && cur_started[i] -> broadcast(STATUS_EXEC, cur_t[i], i, cur_mem[i], known_ach[i])
+       :: cur_t[i] != NONE && !cur_started[i] -> broadcast(STATUS, cur_t[i], i, cur_mem[i], known_ach[i])
        :: else -> broadcast(STATUS, NONE, i, 0, known_ach[i])
        fi }
   /* Heartbeat retransmissions: an unanswered Award, a Ready not followed by Start */
@@ -446,13 +616,32 @@ proctype Robot(byte i) {
          fi
        };
        k = 0;
-       cur_started[i] = true;
+       cur_started[i] = true; before_start[i] = len(net);
+       for (k : 0 .. NR - 1) {
+         if :: a_t[k] != NONE -> start_auc[i * NR + k] = a_id[k] :: else -> start_auc[i * NR + k] = 0 fi
+       };
+       k = 0;
        printf("r%d starts T%d with members %d\n", i, cur_t[i], cur_mem[i]);
        broadcast(START, cur_t[i], i, cur_mem[i], 0) }
   /* The leader's execution ends: achieved. A task lasts longer than failure_timeout, so a
-   * member that crashed during it has been presumed failed by then (the guard). */
-  :: atomic { !crashed[i] && cur_t[i] != NONE && cur_lead[i] == i && cur_started[i] &&
+   * member that crashed during it has been presumed failed by then (the guard), and the
+   * keepalives of that time have gone both ways between the leader and every live robot
+   * (each may be lost): a duplicate coalition is resolved (on_status) before it ends; and
+   * whatever was in flight when it started has arrived or is lost (before_start), and so have
+   * the Awards of the auctions open then (auction_over). */
+  :: atomic { !crashed[i] && cur_t[i] != NONE && cur_lead[i] == i && cur_started[i] && before_start[i] == 0 &&
+              auction_over(i, 0) && auction_over(i, 1) && auction_over(i, 2) &&
               (cur_mem[i] & crashed_set & ~presumed[i]) == 0 ->
+       for (j_ : 0 .. NR - 1) {
+         if
+         :: j_ != i && !crashed[j_] -> hear_status(j_, i)
+         :: else -> skip
+         fi
+       };
+       j_ = 0;
+       hear_statuses(i);
+       if
+       :: cur_t[i] != NONE && cur_lead[i] == i && cur_started[i] && (cur_mem[i] & crashed_set & ~presumed[i]) == 0 ->
        assert(!ach_emitted[cur_t[i]]);                              /* final */
        assert(count(cur_mem[i]) >= reqno[cur_t[i]]);                /* short */
        assert((cur_mem[i] & crashed_set) == 0);                     /* credited */
@@ -461,34 +650,14 @@ proctype Robot(byte i) {
        known_ach[i] = known_ach[i] | bit(cur_t[i]);
        broadcast(ACHIEVED, cur_t[i], i, cur_mem[i], 0);
        if :: a_t[i] == cur_t[i] -> end_auction(i) :: else -> skip fi;
-       drop_commitment(i) }
-  /* An auction heard whose end never arrived is forgotten after failure_timeout, which is
-   * longer than an auction lasts plus the radio's delay: by then the auction is over (or its
-   * auctioneer crashed) and everything it sent about it has arrived or is lost. */
-  :: atomic { !crashed[i] ->
-       if :: t = 0 :: t = 1 fi;
-       if :: k = 0 :: k = 1 :: k = 2 fi;
-       if
-       :: has(heard[i * NT + t], k) && (a_t[k] != t || crashed[k]) && !(net ?? [_, eval(t), eval(k), eval(i), _, _]) ->
-          heard[i * NT + t] = heard[i * NT + t] & ~bit(k)
-       :: else -> skip
-       fi; t = 0; k = 0 }
+       drop_commitment(i)
+       :: else -> skip   /* it stopped: the statuses showed a duplicate that goes on */
+       fi }
+  FORGET_ACTION(0, 0) FORGET_ACTION(0, 1) FORGET_ACTION(0, 2)
+  FORGET_ACTION(1, 0) FORGET_ACTION(1, 1) FORGET_ACTION(1, 2)
   /* A crash: the robot stops for good */
   :: atomic { !crashed[i] && budget_crash > 0 -> budget_crash--; crashed[i] = true; printf("r%d crashes\n", i); crashed_set = crashed_set | bit(i) }
-  /* Failure detection: silence for failure_timeout (Agent::check_timeouts). The failure
-   * timeout exceeds the radio's worst delay, so only a crashed robot is presumed failed, and
-   * only once everything it sent before crashing has arrived or is lost. */
-  :: atomic { !crashed[i] ->
-       if
-       :: k = 0 :: k = 1 :: k = 2
-       fi;
-       if
-       :: k != i && crashed[k] && !has(presumed[i], k) && !(net ?? [_, _, eval(k), eval(i), _, _]) -> presumed[i] = presumed[i] | bit(k); printf("r%d presumes r%d failed\n", i, k);
-          heard[i * NT] = heard[i * NT] & ~bit(k); heard[i * NT + 1] = heard[i * NT + 1] & ~bit(k);
-          coal[i * NT] = coal[i * NT] & ~bit(k); coal[i * NT + 1] = coal[i * NT + 1] & ~bit(k);
-          lost_member(i, k)
-       :: else -> skip
-       fi; k = 0 }
+  DETECT_ACTION(0) DETECT_ACTION(1) DETECT_ACTION(2)
   od
 }
 

@@ -11,7 +11,9 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 cp "$model" .
 spin -a "$@" coalition.pml >/dev/null
-cc -O2 -DSAFETY -DCOLLAPSE -DMEMLIM=${MEMLIM_MB:-4096} -o pan pan.c
+# -O0: pan.c of this model takes ~55 s to compile at -O2 and ~8 s at -O0, while the search is
+# only ~1.6 times slower; at CI sizes the compile dominated.
+cc -O0 -DSAFETY -DCOLLAPSE -DMEMLIM=${MEMLIM_MB:-4096} -o pan pan.c
 ./pan -m1000000 -w${PAN_W:-26} >pan.out 2>&1 || true
 grep -E "errors:|states, stored|elapsed" pan.out
 if grep -q "errors: 0" pan.out && ! grep -q "Search not completed" pan.out; then

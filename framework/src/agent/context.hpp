@@ -1,9 +1,9 @@
 #pragma once
-// What the parts of one robot's agent share (the Negotiator, the Membership and the Agent that
-// routes messages and ticks): its setup and beliefs, its clock and body, its radio link (sending,
-// relaying, the failure detector and the timing derived from the radio), its commitments, its
-// costs with their back-off, and which robots fit which slots. Each part owns what only it
-// uses. docs/allocation.md gives every rule.
+// What the parts of one robot's agent share (the Negotiator, the Membership, the IdleMotion and
+// the Agent that routes messages and ticks): its setup and beliefs, its clock and body, its radio
+// link (sending, relaying, the failure detector and the timing derived from the radio), its
+// commitments, its costs with their back-off, and which robots fit which slots. Each part owns
+// what only it uses. docs/allocation.md gives every rule.
 #include "commitment.hpp"
 #include "slot_fit.hpp"
 

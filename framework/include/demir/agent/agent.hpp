@@ -85,8 +85,9 @@ class Membership;
 class IdleMotion;
 
 // The thin agent: it routes each message to the part that handles it and ticks the parts; the
-// Negotiator holds the auctions, the Membership liveness and the coalition, the Context what
-// they share (framework/src/agent, docs/allocation.md).
+// Negotiator holds the auctions, the Membership liveness and the coalition, the IdleMotion what
+// a robot holding nothing does with its body, the Context what they share (framework/src/agent,
+// docs/allocation.md).
 class DEMIR_API Agent {
  public:
   explicit Agent(AgentSetup setup);

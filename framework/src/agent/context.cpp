@@ -10,9 +10,6 @@ namespace demir::agent {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A task whose reqcs exceeds the consumable capacity left is out of reach: its cost is
-// infinite, so the robot neither selects nor bids for it (docs/dptss.md, capacity).
-bool affordable(const Task& t, double curcs) { return t.reqcs <= curcs; }
 // FNV-1a: the same seed on every platform, unlike std::hash.
 std::uint64_t seed_of(std::uint64_t seed, const std::string& id) {
   std::uint64_t h = 1469598103934665603ull ^ seed;
@@ -43,7 +40,7 @@ class Context::Oracle final : public selection::CostOracle {
   explicit Oracle(const Context& c) : c_(c) {}
   [[nodiscard]] double cost(int task) const override {
     if (c_.cur && c_.cur->task == task) return c_.remaining(*c_.cur);
-    if (!affordable(c_.task(task), c_.beliefs.snapshot().curcs)) return kInf;
+    if (!c_.affordable(task)) return kInf;
     // Weighing a switch: the alternative is to drop the current task and go from here.
     if (switching) return c_.barred_now(task) ? kInf : c_.cost_from(task, c_.state.pose);
     return c_.my_cost(task);

@@ -103,6 +103,7 @@ class Context {
   // ---- costs and back-off
   [[nodiscard]] double cost_from(int task, const Pose2& from) const;
   [[nodiscard]] double my_cost(int task) const;  // idle: from here; busy: after the current task
+  [[nodiscard]] bool affordable(int task) const;  // its reqcs within the capacity left
   [[nodiscard]] double remaining(const Commitment& c) const;
   [[nodiscard]] Pose2 final_pose(const Commitment& c) const;
   // Backing off (docs/allocation.md, Livelock): a task whose execution failed here is neither

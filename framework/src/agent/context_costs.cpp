@@ -9,7 +9,6 @@ namespace demir::agent {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-bool affordable(const Task& t, double curcs) { return t.reqcs <= curcs; }
 }  // namespace
 
 double Context::cost_from(int t, const Pose2& from) const {
@@ -40,8 +39,12 @@ double Context::remaining(const Commitment& c) const {
   return cost_from(c.task, state.pose);
 }
 
+// A task whose reqcs exceeds the consumable capacity left is out of reach: its cost is
+// infinite, so the robot neither selects nor bids for it (docs/dptss.md, capacity).
+bool Context::affordable(int t) const { return task(t).reqcs <= beliefs.snapshot().curcs; }
+
 double Context::my_cost(int t) const {
-  if (!affordable(task(t), beliefs.snapshot().curcs) || backing_off(t)) return kInf;
+  if (!affordable(t) || backing_off(t)) return kInf;
   // A busy robot would begin after its current task, in a state not known yet (what it holds
   // then): only its back-off counts.
   if (!cur) return barred_now(t) ? kInf : cost_from(t, state.pose);
